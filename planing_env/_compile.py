@@ -310,6 +310,19 @@ def _cached(dispatcher):
     return dispatcher
 
 
+def entry_point(dispatcher, *args):
+    """The compiled function of ``dispatcher`` for the types of ``args``, to call without numba's type
+    dispatch (which types every argument anew at every call: for the env's named tuples of ~40 arrays
+    that is ~10 µs a call, the entry point ~2 µs). Compiles, or loads from the cache, if needed. The
+    caller must pass arguments of exactly these types (its own arrays, built once); without JIT
+    (``NUMBA_DISABLE_JIT=1``) it is the Python function."""
+    if not isinstance(dispatcher, Dispatcher):
+        return dispatcher
+    signature = tuple(dispatcher.typeof_pyval(a) for a in args)
+    dispatcher.compile(signature)
+    return dispatcher.overloads[signature].entry_point
+
+
 def _decorator(func=None, /, *, parallel: bool = False, **options):
     if func is None:
         return partial(_decorator, parallel=parallel, **options)

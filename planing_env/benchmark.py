@@ -33,7 +33,103 @@ class BenchmarkResult:
         for k, v in self.rows.items():
             lines.append(f"  {k:{width}s}  {v:.4g}" if isinstance(v, float) else f"  {k:{width}s}  {v}")
         lines += [f"  note: {n}" for n in self.notes]
+        lines += ["", "figure | value | goal"]
+        lines += [" | ".join(row).replace("**", "") for row in goal_table(self.rows)]
         return "\n".join(lines)
+
+
+# The goals of the performance issue, as ratios measured in one run (absolute timings move ~3× between
+# machines). Each row of :func:`goal_table` says its goal and whether it is met.
+GOAL_STEP_OVER_HALFCHEETAH = 0.33
+GOAL_STEP_OVER_PENDULUM = 1.0
+GOAL_NATIVE_OVER_SYNC = 5.0
+GOAL_PPO_ENV_SHARE = 0.10
+GOAL_FIRST_USE_S = 15.0
+GOAL_NS_PER_STRIP_STAGE = 15.0
+
+
+def thousands(v: float, step: int = 100) -> str:
+    """21 912 → '21 900' (rounded to ``step``, thin groups as the README writes them)."""
+    return f"{round(v / step) * step:,.0f}".replace(",", " ")
+
+
+def verdict(ok: bool, detail: str = "") -> str:
+    word = "met" if ok else "**not met**"
+    if detail:
+        return f"{word} ({detail})" if ok else f"**not met ({detail})**"
+    return word
+
+
+def goal_table(r: dict) -> list[tuple[str, str, str]]:
+    """(figure, value, goal and verdict) rows of a benchmark's results, the rows the README shows."""
+    rows = [
+        (f"kernel control step, 10 m boat, 20 Hz, regular waves ({r['kernel_strips']:.0f} strips, "
+         f"{r['substeps_per_control_step']:.0f} substeps)", f"{r['kernel_step_us_regular']:.1f} µs",
+         "well under 40 µs"),
+        (f"ns per strip per RK stage (regular / calm / irregular, {r['irregular_components']:.0f} components)",
+         f"{r['ns_per_strip_stage_regular']:.1f} / {r['ns_per_strip_stage_calm']:.1f} / "
+         f"{r['ns_per_strip_stage_irregular']:.1f}",
+         f"≤ {GOAL_NS_PER_STRIP_STAGE:g} (regular): "
+         f"{verdict(r['ns_per_strip_stage_regular'] <= GOAL_NS_PER_STRIP_STAGE)}"),
+        ("irregular-sea step / regular-wave step", f"{r['irregular_over_regular']:.2f}",
+         f"≤ 2: {verdict(r['irregular_over_regular'] <= 2)}"),
+        ("real-time factor at model scale (Fridsma model, V/√L = 4)", f"{r['real_time_factor_model_scale']:.0f}", ""),
+    ]
+    if "bottom_pressure_cost_percent" in r:
+        cost = r["bottom_pressure_cost_percent"]
+        rows.append(("bottom-pressure bookkeeping, irregular step with / without it", f"+{cost:.1f}%",
+                     f"≤ 10%: {verdict(cost <= 10)}"))
+    if "PlaningHull-v1_steps_per_s" not in r:
+        return rows
+    ratio = r["step_cost_over_pendulum"]
+    rows += [
+        (f"`PlaningHull-v1` steps/s through `gym.make` ({r['env_strips']:.0f} strips, {r['env_substeps']:.0f} "
+         "substeps)", thousands(r["PlaningHull-v1_steps_per_s"]), ""),
+        ("`PlaningHullRegular-v1` steps/s", thousands(r["PlaningHullRegular-v1_steps_per_s"]), ""),
+        ("`Pendulum-v1` steps/s, same run", thousands(r["pendulum_v1_steps_per_s"]),
+         f"a `PlaningHull-v1` step ≤ {GOAL_STEP_OVER_PENDULUM:g} × Pendulum: "
+         f"{verdict(ratio <= GOAL_STEP_OVER_PENDULUM, f'{ratio:.1f} ×')}"),
+    ]
+    goal = f"a `PlaningHull-v1` step ≤ {GOAL_STEP_OVER_HALFCHEETAH:g} × HalfCheetah"
+    if "halfcheetah_v5_steps_per_s" in r:
+        cheetah = r["step_cost_over_halfcheetah"]
+        rows.append(("MuJoCo `HalfCheetah-v5` steps/s, same run", thousands(r["halfcheetah_v5_steps_per_s"]),
+                     f"{goal}: {verdict(cheetah <= GOAL_STEP_OVER_HALFCHEETAH, f'{cheetah:.2f} ×')}"))
+    else:
+        rows.append(("MuJoCo `HalfCheetah-v5` steps/s", "not measured (`pip install planing-env[bench]`)", goal))
+    vector = sorted((int(k[len("vector_N"):-len("_hull_steps_per_s")]), v) for k, v in r.items()
+                    if k.startswith("vector_N") and k.endswith("_hull_steps_per_s") and k[len("vector_N"):-len(
+                        "_hull_steps_per_s")].isdigit())
+    native = r["native_over_sync_N64"]
+    rows += [
+        ("native vector env, hull-steps/s at N = " + " / ".join(str(n) for n, _ in vector),
+         " / ".join(thousands(v) for _, v in vector), ""),
+        ("`SyncVectorEnv` over the same env at N = 64", thousands(r["sync_vector_N64_hull_steps_per_s"]),
+         f"native ≥ {GOAL_NATIVE_OVER_SYNC:g} × sync: {verdict(native >= GOAL_NATIVE_OVER_SYNC, f'{native:.1f} ×')}"),
+    ]
+    if "vector_N64_serial_hull_steps_per_s" in r:
+        rows.append(("native N = 64, kernel serial / threaded / measured choice (default), interleaved",
+                     " / ".join(thousands(r[f"vector_N64_{m}_hull_steps_per_s"])
+                                for m in ("serial", "threaded", "measured")),
+                     f"the choice ran threaded {100 * r['vector_N64_measured_threaded_share']:.0f}% of its steps"))
+    if "ppo_env_share" in r:
+        share = r["ppo_env_share"]
+        rows.append(("env share of wall time in a short SB3 PPO run (8 envs)", f"{100 * share:.0f}%",
+                     f"< {100 * GOAL_PPO_ENV_SHARE:.0f}%: {verdict(share < GOAL_PPO_ENV_SHARE)}"))
+    if "first_use_cold_s" in r:
+        cold = r["first_use_cold_s"]
+        message = "a message printed" if r.get("first_use_message_printed") else "**no message**"
+        rows.append(("first use, `import` to the first `PlaningHull-v1` step, empty / warm numba cache",
+                     f"{cold:.0f} s / {r['first_use_warm_s']:.1f} s",
+                     f"≤ {GOAL_FIRST_USE_S:g} s with a message: {verdict(cold <= GOAL_FIRST_USE_S)} ({message})"))
+    rss_keys = [k for k in r if k.startswith("rss_mb_after_")]
+    if len(rss_keys) == 2:
+        small, large = (r[k] for k in rss_keys)
+        label = " / ".join(k[len("rss_mb_after_"):-len("_steps")].replace("1e", "10^") for k in rss_keys)
+        label = label.replace("10^4", "10⁴").replace("10^5", "10⁵").replace("10^6", "10⁶")
+        rows.append((f"peak RSS after {label} env steps", f"{small:.1f} / {large:.1f} MB",
+                     f"no growth (≤ 1%): {verdict(large <= 1.01 * small)}"))
+    return rows
 
 
 def _best_time(fn, repeats: int, number: int) -> float:

@@ -12,6 +12,8 @@ components × stages.
 from __future__ import annotations
 
 import math
+import os
+import time
 
 import numpy as np
 from numba import prange
@@ -123,7 +125,7 @@ def workspace_size(n_nodes: int, n_components: int) -> int:
     )
 
 
-@jit(inline="always")
+@jit
 def _stage(y, t, frac, params, nodes, comps, n_comps, gridded, kin_ab, kin, integ, ev, dy):
     """Derivative of the state at time t. A gridded sea comes from ``kin_ab``, the node kinematics at the
     start (0) and end (1) of the substep, blended at ``frac`` of it."""
@@ -389,11 +391,76 @@ def advance_parallel(states, commands, times, params, nodes, waves, n_waves, dt,
 # ==================================================================================================
 # Python faces: a batch of hulls, and the calm-water equilibrium
 # ==================================================================================================
+AUTO_THREADS_MIN_HULLS = 16  # below this the threads' start-up and barrier cost more than they save
+
+
+class ThreadChoice:
+    """Serial or threaded kernel, whichever has measured faster lately; the two give the same results bit
+    for bit (tests/test_dynamics.py), so the choice changes only the wall time, never a trajectory.
+
+    Why measure: on an idle 2-core machine the threaded kernel runs ~2× faster at N = 64, on the same
+    machine under load (a learner, other jobs) numba's workers wait on each other at every call and it
+    ran 10× slower (2 200 against 20 800 hull-steps/s at N = 16, 2026-12-15). No static rule gets both.
+    The mode in use keeps an exponential average of its timings (the first call of each mode is not
+    timed: it compiles or loads the cache); the mode not in use is tried once every ``interval``
+    steps, an interval that doubles (to ``MAX_PROBE_STEPS``) each time the try loses, so a mode that is
+    10× slower costs at most ~1% once the machine's state is known.
+    """
+
+    MIN_PROBE_STEPS = 50
+    MAX_PROBE_STEPS = 1600
+
+    def __init__(self):
+        self.cost_s = [math.inf, math.inf]  # per call: serial, threaded
+        self.calls = [0, 0]
+        self.current = 0
+        self.interval = self.MIN_PROBE_STEPS
+        self.since_probe = 0
+
+    def pick(self) -> int:
+        """The mode of the next call: 0 serial, 1 threaded."""
+        for mode in (0, 1):  # warm-up: each mode untimed once, then timed once
+            if self.calls[mode] < 2:
+                return mode
+        if self.since_probe >= self.interval:
+            return 1 - self.current
+        return self.current
+
+    def record(self, mode: int, seconds: float) -> None:
+        self.calls[mode] += 1
+        if self.calls[mode] == 1:
+            return
+        if mode == self.current:
+            old = self.cost_s[mode]
+            self.cost_s[mode] = seconds if math.isinf(old) else 0.7 * old + 0.3 * seconds
+            self.since_probe += 1
+        else:
+            # A probe replaces the mode's stale cost: the load may have changed since it was last used.
+            self.cost_s[mode] = seconds
+            self.since_probe = 0
+            if self.cost_s[mode] < self.cost_s[self.current]:
+                self.current = mode
+                self.interval = self.MIN_PROBE_STEPS
+            else:
+                self.interval = min(2 * self.interval, self.MAX_PROBE_STEPS)
+        if min(self.calls) == 2 and self.calls[mode] == 2:  # both warmed up: start on the faster
+            self.current = int(self.cost_s[1] < self.cost_s[0])
+
+    @property
+    def threaded(self) -> bool:
+        return self.current == 1
+
+
 class Batch:
     """N hulls with their state, seas and commands, advanced together by the compiled kernel.
 
     All hulls share the strip count and the control step; each has its own parameters, node table,
     wave components and commands. Arrays are public and mutable (the envs write into them directly).
+
+    ``parallel``: True spreads the hulls over numba threads, False keeps them on the calling thread,
+    None (default) picks by measurement (:class:`ThreadChoice`) with at least
+    ``AUTO_THREADS_MIN_HULLS`` hulls on a machine of at least 2 cores, else serial. The results are the
+    same bit for bit in every mode.
     """
 
     def __init__(self, packed: list[PackedHull], *, dt: float, n_substeps: int, max_components: int = 1,
@@ -424,7 +491,13 @@ class Batch:
         self.status = np.zeros(n, dtype=np.int64)
         self.wave_state = np.zeros((n, wave_state_size(self.max_components)))
         self.work = np.zeros((n, workspace_size(m, self.max_components)))
-        self.parallel = (n >= 16) if parallel is None else bool(parallel)
+        if parallel not in (None, True, False):
+            raise ValueError(f"parallel = {parallel!r} must be None (measure), True or False")
+        auto = parallel is None and n >= AUTO_THREADS_MIN_HULLS and (os.cpu_count() or 1) >= 2
+        self.thread_choice = ThreadChoice() if auto else None
+        self.parallel = bool(parallel)
+        self.threaded_calls = 0
+        self.calls = 0
 
     def set_waves(self, i: int, components: np.ndarray):
         """Give hull i a seaway as a (K, 4) component array (K ≤ max_components)."""
@@ -441,9 +514,21 @@ class Batch:
 
     def step(self):
         """Advance every hull whose status is ok by one control step."""
-        kernel = advance_parallel if self.parallel else advance
+        choice = self.thread_choice
+        if choice is None:
+            threaded = self.parallel
+        else:
+            mode = choice.pick()
+            threaded = mode == 1
+            t0 = time.perf_counter()
+        kernel = advance_parallel if threaded else advance
         kernel(self.states, self.commands, self.times, self.params, self.nodes, self.waves, self.n_waves,
                self.dt, self.n_substeps, self.samples, self.diag, self.status, self.wave_state, self.work,
-               self.parallel)
+               threaded)
+        if choice is not None:
+            choice.record(mode, time.perf_counter() - t0)
+            self.parallel = choice.threaded
+        self.calls += 1
+        self.threaded_calls += threaded
 
 

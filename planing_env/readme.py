@@ -268,13 +268,12 @@ def render_reward_audit(docs: dict) -> str:
 
 
 def render_performance(docs: dict) -> str:
+    from .benchmark import goal_table
+
     doc = docs["bench"]
     r = doc["data"]["results"]
     m = doc.get("machine") or {}
     cores = f"{m['cpu_count']}-core " if m.get("cpu_count") else ""
-    vector = sorted((int(k[len("vector_N"):-len("_hull_steps_per_s")]), v) for k, v in r.items()
-                    if k.startswith("vector_N") and k.endswith("_hull_steps_per_s"))
-    rss_keys = [k for k in r if k.startswith("rss_mb_after_")]
     load = m.get("load_average")
     busy = bool(load and m.get("cpu_count") and load[1] > 0.5 * m["cpu_count"])
     load = f" (5-min load average {load[1]:.1f} when it finished)" if load else ""
@@ -286,44 +285,9 @@ def render_performance(docs: dict) -> str:
         "",
         "| figure | value | goal |",
         "|---|---|---|",
-        f"| kernel control step, 10 m boat, 20 Hz, regular waves ({r['kernel_strips']:.0f} strips, "
-        f"{r['substeps_per_control_step']:.0f} substeps) | {r['kernel_step_us_regular']:.1f} µs | well under 40 µs |",
-        f"| ns per strip per RK stage (regular / calm / irregular, {r['irregular_components']:.0f} components) | "
-        f"{r['ns_per_strip_stage_regular']:.1f} / {r['ns_per_strip_stage_calm']:.1f} / "
-        f"{r['ns_per_strip_stage_irregular']:.1f} | "
-        f"≤ 15 (regular): {_verdict(r['ns_per_strip_stage_regular'] <= 15)} |",
-        f"| irregular-sea step / regular-wave step | {r['irregular_over_regular']:.2f} | "
-        f"≤ 2: {_verdict(r['irregular_over_regular'] <= 2)} |",
-        f"| real-time factor at model scale (Fridsma model, V/√L = 4) | {r['real_time_factor_model_scale']:.0f} | |",
+        *(f"| {figure} | {value} | {goal} |" if goal else f"| {figure} | {value} | |"
+          for figure, value, goal in goal_table(r)),
     ]
-    if "bottom_pressure_cost_percent" in r:
-        cost = r["bottom_pressure_cost_percent"]
-        lines.append(f"| bottom-pressure bookkeeping, irregular step with / without it | +{cost:.1f}% | "
-                     f"≤ 10%: {_verdict(cost <= 10)} |")
-    if "PlaningHull-v1_steps_per_s" in r:
-        ratio = r["step_cost_over_pendulum"]
-        native = r["native_over_sync_N64"]
-        lines += [
-            f"| `PlaningHull-v1` steps/s through `gym.make` ({r['env_strips']:.0f} strips, "
-            f"{r['env_substeps']:.0f} substeps) | {_thousands(r['PlaningHull-v1_steps_per_s'])} | |",
-            f"| `PlaningHullRegular-v1` steps/s | {_thousands(r['PlaningHullRegular-v1_steps_per_s'])} | |",
-            f"| `Pendulum-v1` steps/s, same run | {_thousands(r['pendulum_v1_steps_per_s'])} | a `PlaningHull-v1` "
-            f"step ≤ 1.5 × Pendulum: {_verdict(ratio <= 1.5, f'{ratio:.1f} ×')} |",
-            "| native vector env, hull-steps/s at N = " + " / ".join(str(n) for n, _ in vector) + " | "
-            + " / ".join(_thousands(v) for _, v in vector) + " | |",
-            f"| `SyncVectorEnv` over the same env at N = 64 | {_thousands(r['sync_vector_N64_hull_steps_per_s'])} | "
-            f"native ≥ 3 × sync: {_verdict(native >= 3, f'{native:.1f} ×')} |",
-        ]
-        if "ppo_env_share" in r:
-            share = r["ppo_env_share"]
-            lines.append(f"| env share of wall time in a short SB3 PPO run (8 envs) | {100 * share:.0f}% | "
-                         f"< 10%: {_verdict(share < 0.10)} |")
-        if len(rss_keys) == 2:
-            small, large = (r[k] for k in rss_keys)
-            label = " / ".join(k[len("rss_mb_after_"):-len("_steps")].replace("1e", "10^") for k in rss_keys)
-            label = label.replace("10^4", "10⁴").replace("10^5", "10⁵").replace("10^6", "10⁶")
-            lines.append(f"| peak RSS after {label} env steps | {small:.1f} / {large:.1f} MB | "
-                         f"no growth (≤ 1%): {_verdict(large <= 1.01 * small)} |")
     return "\n".join(lines)
 
 

@@ -55,7 +55,7 @@ def _batch_run(hulls_speeds_waves, n_steps, parallel=False):
     return np.concatenate(out, axis=1), batch.states.copy()
 
 
-def test_batch_equals_single_hulls_and_parallel_equals_serial(model):
+def test_batch_equals_single_hulls_and_parallel_equals_serial(model, monkeypatch):
     hull, speed, eq = model
     eq2 = dyn.calm_water_equilibrium(hull, 1.25 * speed)
     irregular = IrregularSea("pm", 0.1).components(np.random.default_rng(3))
@@ -68,6 +68,37 @@ def test_batch_equals_single_hulls_and_parallel_equals_serial(model):
     par, pstates = _batch_run(cases * 6, 30, parallel=True)
     for i in range(len(cases) * 6):
         assert np.array_equal(par[i], together[i % 3])
+    # The measured choice (parallel=None) may switch modes at any step; make it switch at every one.
+    calls = []
+
+    def alternate(self):
+        calls.append(len(calls) % 2)
+        return calls[-1]
+
+    monkeypatch.setattr(dyn.ThreadChoice, "pick", alternate)
+    mixed, mstates = _batch_run(cases * 6, 30, parallel=None)
+    assert calls.count(1) == 15 and calls.count(0) == 15
+    assert np.array_equal(mixed, par) and np.array_equal(mstates, pstates)
+
+
+def test_thread_choice_keeps_the_faster_mode_and_backs_off_its_probes():
+    choice = dyn.ThreadChoice()
+    cost = {0: 1.0, 1: 3.0}  # threaded 3× slower (a loaded machine)
+    modes = []
+    for _ in range(2000):
+        mode = choice.pick()
+        modes.append(mode)
+        choice.record(mode, cost[mode])
+    assert modes[:4] == [0, 0, 1, 1] and not choice.threaded
+    probes = modes[4:].count(1)
+    assert 3 <= probes <= 15  # backed off from every 50 to every 1600 steps
+    cost = {0: 1.0, 1: 0.5}  # the load goes away: the next probe wins and the choice follows
+    for _ in range(1700):
+        mode = choice.pick()
+        choice.record(mode, cost[mode])
+    assert choice.threaded
+    with pytest.raises(ValueError, match="parallel"):
+        dyn.Batch([dyn.pack(patrol_10m())], dt=0.05, n_substeps=5, parallel="yes")
 
 
 def test_nonfinite_state_stops_the_hull_with_a_status_and_finite_outputs(model):

@@ -98,6 +98,68 @@ def ppo_env_share(total_steps: int = 4096, n_envs: int = 8) -> dict:
     return {"ppo_wall_s": wall, "ppo_env_s": spent[0], "ppo_env_share": spent[0] / wall}
 
 
+FIRST_USE_SCRIPT = """
+import time
+t0 = time.perf_counter()
+import gymnasium as gym
+import planing_env
+env = gym.make("PlaningHull-v1")
+env.reset(seed=0)
+env.step(env.action_space.sample())
+print(time.perf_counter() - t0)
+"""
+
+
+def first_use_seconds() -> dict:
+    """Wall time from ``import planing_env`` to the first env step in a fresh process, with an empty numba
+    cache (what a user sees right after install) and again with the cache that run wrote; and whether the
+    compile message was printed."""
+    import os
+    import subprocess
+    import sys
+    import tempfile
+
+    from .._compile import COMPILE_MESSAGE, QUIET_ENV
+
+    out = {}
+    with tempfile.TemporaryDirectory() as cache:
+        env = {**os.environ, "NUMBA_CACHE_DIR": cache}
+        env.pop(QUIET_ENV, None)
+        for label in ("cold", "warm"):
+            run = subprocess.run([sys.executable, "-c", FIRST_USE_SCRIPT], env=env, capture_output=True, text=True,
+                                 timeout=900, check=True)
+            out[f"first_use_{label}_s"] = float(run.stdout.strip().splitlines()[-1])
+            if label == "cold":
+                out["first_use_message_printed"] = COMPILE_MESSAGE.split("(")[0].strip() in run.stderr
+    return out
+
+
+def _vector_modes_n64(n_steps: int, repeats: int) -> dict:
+    """Native N = 64 with the kernel serial, threaded and on the measured choice, interleaved so that the
+    machine's load falls on all three alike."""
+    rows: dict = {}
+    envs = {mode: gym.make_vec("PlaningHull-v1", num_envs=64, parallel_kernel=flag)
+            for mode, flag in (("serial", False), ("threaded", True), ("measured", None))}
+    best = dict.fromkeys(envs, 0.0)
+    for _ in range(repeats):
+        for mode, venv in envs.items():
+            best[mode] = max(best[mode], _vector_hull_steps_per_second(venv, 64, n_steps, 1))
+    for mode, rate in best.items():
+        rows[f"vector_N64_{mode}_hull_steps_per_s"] = rate
+    batch = envs["measured"].unwrapped.fleet.batch
+    rows["vector_N64_measured_threaded_share"] = batch.threaded_calls / max(batch.calls, 1)
+    return rows
+
+
+def halfcheetah_steps_per_second(n_steps: int, repeats: int) -> float | None:
+    """MuJoCo ``HalfCheetah-v5`` steps/s through ``gym.make`` (None without mujoco: the ``bench`` extra)."""
+    try:
+        env = gym.make("HalfCheetah-v5")
+    except (ImportError, gym.error.DependencyNotInstalled):
+        return None
+    return _steps_per_second(env, n_steps, repeats)
+
+
 def env_benchmark(quick: bool = False) -> dict:
     import planing_env  # noqa: F401  (registers the ids)
 
@@ -113,6 +175,10 @@ def env_benchmark(quick: bool = False) -> dict:
         env = gym.make(env_id)
         rows[f"{env_id}_steps_per_s"] = _steps_per_second(env, n, repeats)
     rows["step_cost_over_pendulum"] = rows["pendulum_v1_steps_per_s"] / rows["PlaningHull-v1_steps_per_s"]
+    cheetah = halfcheetah_steps_per_second(n, repeats)
+    if cheetah is not None:
+        rows["halfcheetah_v5_steps_per_s"] = cheetah
+        rows["step_cost_over_halfcheetah"] = cheetah / rows["PlaningHull-v1_steps_per_s"]
     # Native vector env against Gymnasium's SyncVectorEnv of the same env.
     sizes = (1, 16, 64) if quick else (1, 16, 64, 256)
     for size in sizes:
@@ -122,6 +188,7 @@ def env_benchmark(quick: bool = False) -> dict:
     sync = gym.make_vec("PlaningHull-v1", num_envs=64, vectorization_mode="sync")
     rows["sync_vector_N64_hull_steps_per_s"] = _vector_hull_steps_per_second(sync, 64, 30 if quick else 100, repeats)
     rows["native_over_sync_N64"] = rows["vector_N64_hull_steps_per_s"] / rows["sync_vector_N64_hull_steps_per_s"]
+    rows.update(_vector_modes_n64(40 if quick else 150, repeats))
     try:
         rows.update(ppo_env_share(2048 if quick else 8192))
     except ImportError:
@@ -129,5 +196,7 @@ def env_benchmark(quick: bool = False) -> dict:
     small, large = memory_growth(10_000, 100_000 if quick else 1_000_000)
     rows["rss_mb_after_1e4_steps"] = small
     rows[f"rss_mb_after_{'1e5' if quick else '1e6'}_steps"] = large
+    if not quick:  # a cold compile takes longer than the quick mode's minute
+        rows.update(first_use_seconds())
     return {k: (float(v) if isinstance(v, (int, float, np.floating)) and not math.isnan(v) else v)
             for k, v in rows.items()}

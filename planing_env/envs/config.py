@@ -162,10 +162,11 @@ class PlaningEnvConfig:
             0.3° pitch, 1 cm heave, 0.05 m/s and 0.5°/s rates); 0 for none.
         wave_ramp_s: the sea rises smoothly from calm over the first seconds of an episode, so the boat,
             released from its calm-water equilibrium, is not thrown into a full sea at once; 0 for none.
-        parallel_kernel: spread the fleet's hulls over numba threads. None (default) does so only with at
-            least 16 hulls on a machine of at least 4 cores: on a 2-core machine under load (a training run's
-            learner, other jobs) the threaded kernel ran 10× slower than the serial one (2 200 against
-            20 800 hull-steps/s at N = 16, measured 2026-12-15), and idle it gains at most the core count.
+        parallel_kernel: spread the fleet's hulls over numba threads (True) or not (False). None (default)
+            measures: with at least 16 hulls on a machine of at least 2 cores the fleet times both and keeps
+            the faster, trying the other now and then (``planing_env.kernel.ThreadChoice``), since on a
+            2-core machine the threaded kernel ran 2× faster idle and 10× slower under load (a training
+            run's learner, other jobs). Trajectories are the same bit for bit in every mode.
         termination_penalty: reward of a terminating step; None gives the bound that makes terminating
             at least as bad as the worst achievable return from that step on:
             (steps left + 1) × worst per-step reward.

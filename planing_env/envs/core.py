@@ -11,14 +11,13 @@ from __future__ import annotations
 
 import copy
 import math
-import os
 from collections import namedtuple
 from dataclasses import replace
 
 import numpy as np
 
 from .. import dynamics as dyn
-from .._compile import jit, jit_ordered
+from .._compile import entry_point, jit, jit_ordered
 from ..actuators import (
     A_DRIVE,
     A_TAB,
@@ -320,7 +319,7 @@ class Fleet:
         self._nominal = packed
         k = max(config.n_components, 1)
         self.batch = dyn.Batch([packed] * self.n, dt=self.dt, n_substeps=self.n_sub, max_components=k,
-                               parallel=self._threaded(config))
+                               parallel=config.parallel_kernel)
         self.max_steps = config.max_episode_steps
         self.obs_low, self.obs_high = observation_bounds(config)
         self.obs_dim = self.obs_low.shape[0]
@@ -394,6 +393,9 @@ class Fleet:
         # A fresh reset: no termination, no counting (the limits out of reach).
         self._reset_params = StepParams(max_pitch=1e9, min_speed=-1e9, nose_dive_depth=1e9,
                                         max_steps=int(self.max_steps) + 1, count_step=False, **common)
+        # Bound once: a dispatched call would type the ~40 arrays of these tuples at every step.
+        self._post_step_compiled = entry_point(_post_step, self.all_rows, self._kernel_arrays, self._fleet_arrays,
+                                               self._step_params)
 
     # Every per-hull array of the fleet and of its kernel batch: what copy_rows copies (a test checks that
     # no per-hull array is missing from these lists).
@@ -422,12 +424,6 @@ class Fleet:
         for j in rows:
             self.episode_info[j] = dict(source.episode_info[i])
             self.rngs[j] = copy.deepcopy(source.rngs[i])
-
-    def _threaded(self, config: PlaningEnvConfig) -> bool:
-        """Whether the kernel spreads the hulls over threads (PlaningEnvConfig.parallel_kernel)."""
-        if config.parallel_kernel is not None:
-            return config.parallel_kernel
-        return self.n >= 16 and (os.cpu_count() or 1) >= 4
 
     # ------------------------------------------------------------------------------------------
     def _pack(self, cfg: PlaningEnvConfig) -> dyn.PackedHull:
@@ -571,7 +567,7 @@ class Fleet:
         self._draw_noise(rows)
         keep = self.sig_out[rows].copy()
         self.sig_out[rows] = 0.0
-        _post_step(rows, self._kernel_arrays, self._fleet_arrays, self._reset_params)
+        self._finish_rows(rows, self._reset_params)
         self.sig_out[rows] = keep
         self.terms[rows] = 0.0
         self.reward[rows] = 0.0
@@ -585,6 +581,24 @@ class Fleet:
         """Write the history into the observation: every stride-th past control step, newest first."""
         past = self.history[rows][:, :, self.history_stride - 1::self.history_stride]
         self.obs[rows, self.history_start:] = past.reshape(len(rows), -1)
+
+    def __getstate__(self):
+        state = self.__dict__.copy()
+        state.pop("_post_step_compiled")  # machine code does not pickle; bound again on load
+        return state
+
+    def __setstate__(self, state):
+        self.__dict__.update(state)
+        self._post_step_compiled = entry_point(_post_step, self.all_rows, self._kernel_arrays, self._fleet_arrays,
+                                               self._step_params)
+
+    def _finish_rows(self, rows: np.ndarray, params) -> None:
+        """:func:`_post_step` on the fleet's arrays, through the bound entry point when ``rows`` has the
+        type it was bound for (a 1-D C-contiguous int64 array)."""
+        if rows.dtype == np.int64 and rows.ndim == 1 and rows.flags.c_contiguous:
+            self._post_step_compiled(rows, self._kernel_arrays, self._fleet_arrays, params)
+        else:
+            _post_step(rows, self._kernel_arrays, self._fleet_arrays, params)
 
     # ------------------------------------------------------------------------------------------
     def set_actions(self, actions) -> None:
@@ -617,7 +631,7 @@ class Fleet:
         if self.history_n:
             # The observation before this step enters the history (after _post_step, obs is the new one).
             previous = self.obs[rows][:, HISTORY_CHANNELS]
-        _post_step(rows, self._kernel_arrays, self._fleet_arrays, self._step_params)
+        self._finish_rows(rows, self._step_params)
         if self.history_n:
             h = self.history
             h[rows, :, 1:] = h[rows, :, :-1]
