@@ -7,7 +7,8 @@ and the power of each group on the hull is integrated over the record.
 Groups: the sectional normal force f_n = m_a DV/Dt + flux + C_DC ρ c V|V| splits into the added-mass
 reaction m_a (ẍ sinθ + z̈ cosθ − ξ θ̈), m_a · 2Uθ̇, m_a · ẇ_n, the keel-curvature suction, the crossflow
 drag, and the momentum flux on entering (V > 0) and exiting (V ≤ 0) sections; then buoyancy (with the
-surge Froude–Krylov force), friction, thrust, trim tabs and air drag. The power of a force with
+surge Froude–Krylov force), friction, thrust, trim tabs, air drag and the optional empirical added
+resistance (−R_AW ẋ, its own group, zero unless asked for; docs/physics.md §5). The power of a force with
 generalised components (F_X, F_Z, M) is F_X ẋ + F_Z ż + M θ̇. For a towed hull the tow holds ẋ and does
 all the surge work, so the audit books heave and pitch only (``motion="heave-pitch"``), against the
 energy E = ½ m ż² + ½ I θ̇² − m g z_c (z_c down); a free hull adds ½ m ẋ² and the surge power.
@@ -80,6 +81,7 @@ WORK_GROUPS = (
     "thrust",
     "tabs",
     "air_drag",
+    "added_resistance",
 )
 HYDRODYNAMIC_GROUPS = WORK_GROUPS[: 1 + N_FORCE_GROUPS]
 
@@ -104,6 +106,7 @@ class EnergyAudit:
         normal_power_full_W: the power of the whole sectional normal force on the hull with the surge
             velocity included, also when towed (where ``power_W`` books heave and pitch only).
         tow_N: the tow force at every sample (0 for a free hull).
+        speed_mps: the surge speed ẋ at every sample.
     """
 
     time_s: np.ndarray
@@ -119,6 +122,7 @@ class EnergyAudit:
     transom_flux_W: np.ndarray
     normal_power_full_W: np.ndarray
     tow_N: np.ndarray
+    speed_mps: np.ndarray | None = None
 
     @property
     def wake_power_W(self) -> np.ndarray:
@@ -174,22 +178,26 @@ def audit(
     command: Sequence[float] = (0.0, 0.0, 0.0),
     initial_state: Sequence[float] | None = None,
     rng: np.random.Generator | int | None = None,
+    added_resistance=None,
 ) -> EnergyAudit:
     """Simulate a record (waves evaluated exactly, one substep per sample) and audit its energy.
 
     Arguments as :func:`planing_env.simulation.simulate`.
     """
+    from .added_resistance import resolve
     from .simulation import _components, simulate
 
+    table = resolve(added_resistance, hull, seaway, towed_speed_mps=speed_mps if towed else None)
     components, encounter = _components(seaway, rng, speed_mps)
     # One substep per recorded state (simulate reads the command once per control step).
     h = substep_s if substep_s is not None else dyn.default_substep(hull, n_strips, speed_mps, encounter)
     first = _first_state(hull, coefficients, actuators, n_strips, speed_mps, command, initial_state, towed)
     hist = simulate(hull, components, duration_s=duration_s, speed_mps=speed_mps, towed=towed,
                     coefficients=coefficients, actuators=actuators, n_strips=n_strips, substep_s=h,
-                    control_dt_s=h, command=command, initial_state=first, exact_waves=True)
+                    control_dt_s=h, command=command, initial_state=first, exact_waves=True,
+                    added_resistance=table)
     packed = dyn.pack(hull, coefficients, actuators, n_strips=n_strips,
-                      towed_speed_mps=speed_mps if towed else None)
+                      towed_speed_mps=speed_mps if towed else None, added_resistance=table)
     states = np.vstack([first, hist.states])
     times = np.concatenate([[0.0], hist.control_time_s])
     return _audit_states(packed, states, times, components, towed, hist.status)
@@ -271,6 +279,7 @@ def _audit_states(packed, states, times, components, towed, status) -> EnergyAud
         lift, drag = ev[dyn.EV_TAB_LIFT], ev[dyn.EV_TAB_DRAG]
         power["tabs"][i] = _body_power(vel, -drag, -lift, lift * p[dyn.P_TAB_XI] - drag * nodes[NODE_KEEL_ZETA, 0])
         power["air_drag"][i] = -ev[dyn.EV_AIR_DRAG] * xv + ev[dyn.EV_AIR_DRAG] * p[dyn.P_AIR_ARM] * qd
+        power["added_resistance"][i] = -ev[dyn.EV_ADDED_RESISTANCE] * xv  # along −X through the CG
         fluid[i] = groups[G_FLUID_ENERGY, 0]
         dissipation[i] = groups[G_DISSIPATION, 0]
         # ∫ f_n w_n dξ with the whole f_n: the acceleration-free part, and the added-mass reaction
@@ -282,7 +291,8 @@ def _audit_states(packed, states, times, components, towed, status) -> EnergyAud
             energy[i] += 0.5 * mass * xd * xd
     work_j = {k: float(np.trapezoid(v, times)) for k, v in power.items()}
     return EnergyAudit(times, "heave-pitch" if towed else "all", power, work_j, energy, fluid, dissipation,
-                       wave_power, states[:, dyn.S_Z].copy(), int(status), transom_flux, normal_full, tow)
+                       wave_power, states[:, dyn.S_Z].copy(), int(status), transom_flux, normal_full, tow,
+                       states[:, dyn.S_U].copy())
 
 
 def _transom_flux(p, nodes, kin, depth, xd, zd, qd, s, c):

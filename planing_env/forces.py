@@ -8,7 +8,8 @@ With s = sin θ, c = cos θ the added-mass accelerations sit on the left-hand si
 
 Towed mode drops row 1 (ẍ = 0) and reports it as the tow force. The sectional forces come from
 :func:`planing_env.hydrodynamics.strip_integrals`; each other effect (buoyancy, surge Froude–Krylov, friction,
-thrust, tabs, air drag) is one compiled function with its formula and source in its docstring.
+thrust, tabs, air drag, the optional empirical added resistance) is one compiled function with its formula
+and source in its docstring.
 """
 
 from __future__ import annotations
@@ -55,6 +56,7 @@ from .layout import (
     EV_ACC_BOW,
     EV_ACC_CG,
     EV_ACC_CREW,
+    EV_ADDED_RESISTANCE,
     EV_AIR_DRAG,
     EV_BUOYANCY,
     EV_BUOYANCY_MOMENT,
@@ -88,6 +90,9 @@ from .layout import (
     P_LENGTH,
     P_MASS,
     P_NU,
+    P_RAW_COUNT,
+    P_RAW_FORCE,
+    P_RAW_SPEED,
     P_RHO,
     P_RHO_AIR,
     P_SURGE_FK,
@@ -172,6 +177,25 @@ def air_drag_force(params, u):
 
 
 @jit(inline="always")
+def added_resistance_force(params, u):
+    """Empirical mean added resistance in waves (N, aft, along the earth's −X through the CG), from the
+    hull's table R(ẋ) (layout.AddedResistanceTable): linear in the surge speed between its points, the
+    first value below them and the last above; 0 without a table (the default). docs/physics.md §5."""
+    n = int(params[P_RAW_COUNT])
+    if n == 0:
+        return 0.0
+    if u <= params[P_RAW_SPEED]:
+        return params[P_RAW_FORCE]
+    for k in range(1, n):
+        u1 = params[P_RAW_SPEED + k]
+        if u <= u1:
+            u0 = params[P_RAW_SPEED + k - 1]
+            r0 = params[P_RAW_FORCE + k - 1]
+            return r0 + (params[P_RAW_FORCE + k] - r0) * (u - u0) / (u1 - u0)
+    return params[P_RAW_FORCE + n - 1]
+
+
+@jit(inline="always")
 def hull_accelerations(y, s, c, params, nodes, kin, integ, out, group):
     """Solve the equations of motion at state y with the water kinematics ``kin`` (8, M) at the nodes.
 
@@ -202,6 +226,7 @@ def hull_accelerations(y, s, c, params, nodes, kin, integ, out, group):
     buoyancy, buoyancy_moment, fk_surge, fk_surge_moment = buoyancy_forces(integ, params, cv, c, rho, g)
     friction = friction_force(integ, params, u_along, rho)
     air_drag = air_drag_force(params, u)
+    added_resistance = added_resistance_force(params, u)
 
     # Body-frame forces other than the sectional normal force: ξ forward, ζ down (normal to the keel),
     # and the pitch moment; each actuator of the table adds its own (planing_env.actuators, one force
@@ -225,6 +250,8 @@ def hull_accelerations(y, s, c, params, nodes, kin, integ, out, group):
     f3 = f3 + air_drag * params[P_AIR_ARM] + fk_surge_moment
     weight = params[P_MASS] * g
     f1 = -r_n * s + f_xi * c + f_zeta * s - air_drag + fk_surge
+    if added_resistance != 0.0:  # (without the option f1 is left exactly as it was)
+        f1 = f1 - added_resistance
     f2 = weight - buoyancy - r_n * c - f_xi * s + f_zeta * c
 
     mass = params[P_MASS]
@@ -267,6 +294,7 @@ def hull_accelerations(y, s, c, params, nodes, kin, integ, out, group):
     out[EV_BUOYANCY_MOMENT] = buoyancy_moment
     out[EV_SURGE_FK] = fk_surge
     out[EV_SURGE_FK_MOMENT] = fk_surge_moment
+    out[EV_ADDED_RESISTANCE] = added_resistance
 
 
 @jit(inline="always")

@@ -130,7 +130,13 @@ PARAM_NAMES = (
     P_PRESSURE,
 ) = range(len(PARAM_NAMES))
 P_ACT = len(PARAM_NAMES)  # actuator k's row starts at P_ACT + k * N_ACT_FIELDS (fields actuators.AF_*, K_*)
-N_PARAMS = P_ACT + N_ACTUATORS * N_ACT_FIELDS
+# Then the empirical added-resistance table (AddedResistanceTable): its number of points (0: off, the
+# default), RAW_TABLE_SIZE speeds (m/s) and RAW_TABLE_SIZE forces (N), unused slots 0.
+RAW_TABLE_SIZE = 16
+P_RAW_COUNT = P_ACT + N_ACTUATORS * N_ACT_FIELDS
+P_RAW_SPEED = P_RAW_COUNT + 1
+P_RAW_FORCE = P_RAW_SPEED + RAW_TABLE_SIZE
+N_PARAMS = P_RAW_FORCE + RAW_TABLE_SIZE
 # Entries of the rows other modules read by name.
 P_THRUST_EPS0 = P_ACT + A_THROTTLE * N_ACT_FIELDS + K_THRUST_EPS0
 P_THRUST_XI = P_ACT + A_THROTTLE * N_ACT_FIELDS + K_THRUST_XI
@@ -234,6 +240,7 @@ EVAL_NAMES = (
     "surge_froude_krylov_N",
     "surge_froude_krylov_moment_Nm",
     "propeller_immersion",
+    "added_resistance_N",
 )
 _N_CORE_EVAL = len(EVAL_NAMES)
 EVAL_NAMES = EVAL_NAMES + tuple(n for n in ACTUATOR_OUTPUTS if n not in EVAL_NAMES)
@@ -256,12 +263,53 @@ N_EVAL = len(EVAL_NAMES)
     EV_SURGE_FK,
     EV_SURGE_FK_MOMENT,
     EV_PROPELLER_IMMERSION,
+    EV_ADDED_RESISTANCE,
 ) = range(_N_CORE_EVAL)
 # Where each actuator's two outputs go in the force model's outputs (−1: none), and the outputs the
 # kernel copies to the diagnostics (every output whose name is also a diagnostic's).
 ACT_OUT_A = tuple(EVAL_NAMES.index(r.outputs[0]) if r.outputs[0] else -1 for r in ACTUATOR_TABLE)
 ACT_OUT_B = tuple(EVAL_NAMES.index(r.outputs[1]) if r.outputs[1] else -1 for r in ACTUATOR_TABLE)
 EV_DIAG_PAIRS = tuple((k, DIAG_NAMES.index(n)) for k, n in enumerate(EVAL_NAMES) if n in DIAG_NAMES)
+
+
+@dataclass(frozen=True)
+class AddedResistanceTable:
+    """A mean added resistance in waves against the surge speed, for the kernel (docs/physics.md §5).
+
+    The kernel interpolates ``resistance_N`` linearly in the surge speed ẋ between the points of
+    ``speeds_mps`` (2 to ``RAW_TABLE_SIZE`` points, strictly increasing, from 0 m/s up), holds the first
+    value below the first point and the last above the last, and applies −R along the earth's −X through
+    the CG (no pitch moment): a towed hull's tow force grows by R, a free hull slows. ``label`` says where
+    the numbers come from (reports only). :func:`planing_env.added_resistance.savitsky_brown_table`
+    builds one from Savitsky & Brown's (1976) regression.
+    """
+
+    speeds_mps: tuple[float, ...]
+    resistance_N: tuple[float, ...]
+    label: str = ""
+
+    def __post_init__(self):
+        try:
+            speeds = tuple(float(v) for v in self.speeds_mps)
+            forces = tuple(float(v) for v in self.resistance_N)
+        except (TypeError, ValueError) as exc:
+            raise ValueError("speeds_mps and resistance_N must be sequences of numbers") from exc
+        n = len(speeds)
+        if not (2 <= n <= RAW_TABLE_SIZE) or len(forces) != n:
+            raise ValueError(f"an added-resistance table needs 2 to {RAW_TABLE_SIZE} points with one force per "
+                             f"speed, got {n} speeds and {len(forces)} forces")
+        if not all(math.isfinite(v) for v in speeds + forces):
+            raise ValueError("an added-resistance table must be finite")
+        if speeds[0] < 0.0 or any(b <= a for a, b in zip(speeds, speeds[1:])):
+            raise ValueError(f"speeds_mps = {speeds} must be strictly increasing from 0 m/s or more")
+        if speeds[-1] > 100.0 or max(abs(f) for f in forces) > 1e9:
+            raise ValueError("speeds_mps must stay within [0, 100] m/s and resistance_N within ±1e9 N")
+        object.__setattr__(self, "speeds_mps", speeds)
+        object.__setattr__(self, "resistance_N", forces)
+
+    def __call__(self, speed_mps: float) -> float:
+        """R (N) at a surge speed, as the kernel interpolates it."""
+        return float(np.interp(speed_mps, self.speeds_mps, self.resistance_N))
 
 
 @dataclass(frozen=True)
@@ -287,6 +335,7 @@ def pack(
     direct_wave_components: int = DIRECT_COMPONENTS,
     wave_ramp_s: float = 0.0,
     bottom_pressure: bool = True,
+    added_resistance: AddedResistanceTable | None = None,
 ) -> PackedHull:
     """Flatten the frozen descriptions into the kernel's arrays.
 
@@ -299,6 +348,8 @@ def pack(
     kinematics are multiplied by (1 − cos(π t / T)) / 2), so a hull released from its calm-water
     equilibrium does not meet a full sea at once. ``bottom_pressure`` records the peak slamming pressure
     of the bottom at every substep (``CH_PRESSURE``; off only to measure what it costs).
+    ``added_resistance``: an empirical mean added resistance in waves (:class:`AddedResistanceTable`);
+    None (the default) leaves the kernel's surge equation exactly as without the option.
     """
     if not isinstance(hull, Hull):
         raise ValueError(f"hull must be a planing_env.hull.Hull, got {type(hull).__name__}")
@@ -333,7 +384,11 @@ def pack(
     p[P_LENGTH] = hull.length_m
     # Friction acts along the bottom at the mean height of the transom section, (b/4) tan β above the keel.
     p[P_FRICTION_ARM] = hull.vcg_m - 0.25 * hull.beam_m * math.tan(hull.transom_deadrise_rad)
-    p[P_ACT:] = actuator_rows(actuators, hull).ravel()
+    p[P_ACT:P_RAW_COUNT] = actuator_rows(actuators, hull).ravel()
+    if added_resistance is not None:
+        if not isinstance(added_resistance, AddedResistanceTable):
+            raise ValueError(f"added_resistance must be an AddedResistanceTable or None, got {added_resistance!r}")
+        write_added_resistance(p, added_resistance)
     p[P_BOW_XI] = hull.bow_sensor_x_m - hull.lcg_m
     p[P_CREW_XI] = hull.crew_x_m - hull.lcg_m
     p[P_MAX_PITCH] = max_pitch_rad
@@ -346,3 +401,14 @@ def pack(
     p[P_WAVE_RAMP] = wave_ramp_s
     p[P_PRESSURE] = 1.0 if bottom_pressure else 0.0
     return PackedHull(params=p, nodes=np.ascontiguousarray(nodes))
+
+
+def write_added_resistance(params: np.ndarray, table: AddedResistanceTable | None) -> None:
+    """Write an added-resistance table into a hull's parameter vector (None: clear it, the option off)."""
+    params[P_RAW_COUNT:N_PARAMS] = 0.0
+    if table is None:
+        return
+    n = len(table.speeds_mps)
+    params[P_RAW_COUNT] = n
+    params[P_RAW_SPEED:P_RAW_SPEED + n] = table.speeds_mps
+    params[P_RAW_FORCE:P_RAW_FORCE + n] = table.resistance_N

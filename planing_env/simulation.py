@@ -109,6 +109,7 @@ def simulate(
     initial_state: Sequence[float] | None = None,
     rng: np.random.Generator | int | None = None,
     exact_waves: bool = False,
+    added_resistance=None,
 ) -> TimeHistory:
     """Simulate one hull in a seaway and return its time history.
 
@@ -130,9 +131,19 @@ def simulate(
         rng: Generator or seed for an irregular sea.
         exact_waves: evaluate every wave component at every node and RK stage instead of on the
             moving grid (slower; the energy audit re-evaluates the record this way).
+        added_resistance: an empirical mean added resistance in waves, opt-in (docs/physics.md §5): None
+            (default, the strip theory alone), a model name of
+            :data:`planing_env.added_resistance.MODELS` (``"savitsky-brown"``: Savitsky & Brown's 1976
+            regression for the ``IrregularSea``'s H1/3; nothing in calm water), or an
+            :class:`~planing_env.added_resistance.AddedResistanceTable`. The force −R_AW(ẋ) acts along
+            −X through the CG: a towed hull's tow force grows by R_AW, a free one slows down. A model's
+            range is checked at the towing speed; a free hull above V/√L 6 keeps the V/√L 6 value.
     """
     if not (math.isfinite(duration_s) and duration_s > 0):
         raise ValueError(f"duration_s = {duration_s!r} must be a positive time in s")
+    from .added_resistance import resolve
+
+    table = resolve(added_resistance, hull, seaway, towed_speed_mps=speed_mps if towed else None)
     components, encounter = _components(seaway, rng, speed_mps)
     h = substep_s if substep_s is not None else default_substep(hull, n_strips, speed_mps, encounter)
     if not (math.isfinite(h) and h > 0):
@@ -147,7 +158,8 @@ def simulate(
     n_steps = int(math.ceil(duration_s / dt - 1e-9))
     packed = dyn.pack(hull, coefficients, actuators, n_strips=n_strips,
                       towed_speed_mps=speed_mps if towed else None,
-                      direct_wave_components=max(len(components), 1) if exact_waves else dyn.DIRECT_COMPONENTS)
+                      direct_wave_components=max(len(components), 1) if exact_waves else dyn.DIRECT_COMPONENTS,
+                      added_resistance=table)
     batch = dyn.Batch([packed], dt=dt, n_substeps=n_sub, max_components=max(len(components), 1))
     controller = command if callable(command) else None
     first_command = np.zeros(dyn.N_COMMAND) if controller else np.asarray(command, dtype=float)
@@ -199,7 +211,8 @@ def simulate(
         diagnostics=diags[:done],
         commands=commands[:done],
         status=int(batch.status[0]),
-        extra={"substep_s": h, "control_dt_s": dt, "n_components": len(components)},
+        extra={"substep_s": h, "control_dt_s": dt, "n_components": len(components),
+               **({"added_resistance": table} if table is not None else {})},
     )
 
 
@@ -387,20 +400,28 @@ def irregular_sea_statistics(
     n_strips: int = 40,
     transient_s: float | None = None,
     command: Sequence[float] = (0.0, 0.0, 0.0),
+    added_resistance=None,
 ) -> dict:
     """Run a hull in an irregular head sea and return :func:`seakeeping_statistics` of the record.
 
     ``duration_s`` is the recorded time after a transient (default 20 √(L/g) s) that is simulated
-    first and discarded. The sea is drawn from ``numpy.random.default_rng(seed)``.
+    first and discarded. The sea is drawn from ``numpy.random.default_rng(seed)``. ``added_resistance``
+    as in :func:`simulate`; with it the statistics add ``added_resistance_N``, the table's R_AW at
+    ``speed_mps``, and, towed, the record's ``mean_tow_force_N``.
     """
     if transient_s is None:
         transient_s = 20.0 * math.sqrt(hull.length_m / GRAVITY)
     hist = simulate(hull, sea, duration_s=duration_s + transient_s, speed_mps=speed_mps, towed=towed,
                     coefficients=coefficients, actuators=actuators, n_strips=n_strips, rng=seed,
-                    command=command)
+                    command=command, added_resistance=added_resistance)
     if hist.status != dyn.STATUS_OK:
         raise RuntimeError(f"the run stopped at t = {hist.time_s[-1]:.2f} s: {hist.message}")
     stats = seakeeping_statistics(hist, transient_s=transient_s, hull=hull)
+    table = hist.extra.get("added_resistance")
+    if added_resistance is not None:
+        stats["added_resistance_N"] = table(speed_mps) if table is not None else 0.0  # the kernel's value
+        if towed:
+            stats["mean_tow_force_N"] = float(hist.after(transient_s).diagnostic("tow_force_N").mean())
     stats["hs_m"] = sea.hs_m
     stats["tp_s"] = sea.peak_period_s
     stats["speed_mps"] = speed_mps

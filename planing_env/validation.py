@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from . import __version__
+from .added_resistance import SAVITSKY_BROWN_RANGE  # S&B's range: one copy, in the model's module
 from .dynamics import calm_water_equilibrium
 from .hull import Hull, fridsma
 from .hydrodynamics import ZARNICK
@@ -368,15 +369,6 @@ def _plots(out: Path, responses: list[dict]) -> list[str]:
 SEAWAY_CONDITIONS = tuple((hs_b, vl) for hs_b in (0.2, 0.444, 0.6) for vl in (3.0, 4.0, 6.0))
 """(H1/3 / b, V/√L) pairs inside Savitsky & Brown's range of applicability."""
 
-SAVITSKY_BROWN_RANGE = {
-    "L/b": (3.0, 5.0),
-    "tau_deg": (3.0, 7.0),
-    "beta_deg": (10.0, 30.0),
-    "H1/3/b": (0.2, 0.7),
-    "V/sqrt(L)": (2.0, 6.0),
-    "Delta_LT/(0.01 L_ft)^3": (100.0, 250.0),
-}
-"""Savitsky & Brown's (1976) range of applicability, as openplaning 0.4.9 checks it (p. 395)."""
 
 
 def savitsky_brown_outside_range(hull: Hull, speed_mps: float, hs_m: float, trim_deg: float) -> list[str]:
@@ -690,7 +682,8 @@ def severe_seas_text(rows: list[dict]) -> str:
 def savitsky_brown_added_resistance(hull: Hull, speed_mps: float, hs_m: float) -> float:
     """Savitsky & Brown's (1976) added resistance in irregular head seas (N), from openplaning's
     ``get_seaway_behavior()`` at Savitsky's calm-water trim (their regressions at V/√L 2, 4 and 6,
-    interpolated). Raises ImportError without openplaning."""
+    interpolated). Raises ImportError without openplaning. The package's own implementation, which the
+    kernel can apply (opt-in), is :func:`planing_env.added_resistance.savitsky_brown`."""
     return float(savitsky_condition(hull, speed_mps, h_sig_m=hs_m).R_AW)
 
 

@@ -374,7 +374,9 @@ def test_the_layouts_grow_from_the_actuator_table():
 
     assert dyn.N_COMMAND == am.N_ACTUATORS == len(am.ACTUATOR_TABLE)
     assert dyn.STATE_NAMES[dyn.S_ACT:] == tuple(r.state_name for r in am.ACTUATOR_TABLE)
-    assert dyn.N_PARAMS == dyn.P_ACT + am.N_ACTUATORS * am.N_ACT_FIELDS
+    # The actuator rows, then the added-resistance table (its count, speeds and forces).
+    assert dyn.P_RAW_COUNT == dyn.P_ACT + am.N_ACTUATORS * am.N_ACT_FIELDS
+    assert dyn.N_PARAMS == dyn.P_RAW_COUNT + 1 + 2 * dyn.RAW_TABLE_SIZE
     assert OBS_NAMES_BASE[OBS_ACT:] == tuple(r.state_name for r in am.ACTUATOR_TABLE)
     for k, r in enumerate(am.ACTUATOR_TABLE):
         for slot, name in zip((dyn.ACT_OUT_A[k], dyn.ACT_OUT_B[k]), r.outputs):
@@ -388,7 +390,7 @@ def test_pack_writes_one_parameter_row_per_actuator():
     boat = patrol_10m()
     act = patrol_10m_actuators()
     packed = dyn.pack(boat, actuators=act)
-    rows = packed.params[dyn.P_ACT:].reshape(-1, N_ACT_FIELDS)
+    rows = packed.params[dyn.P_ACT:dyn.P_RAW_COUNT].reshape(-1, N_ACT_FIELDS)
     np.testing.assert_array_equal(rows, actuator_rows(act, boat))
     assert rows[dyn.C_TAB, AF_HIGH] == act.tab_max_rad
     assert (rows[dyn.C_DRIVE, AF_LOW], rows[dyn.C_DRIVE, AF_HIGH]) == (act.drive_min_rad, act.drive_max_rad)

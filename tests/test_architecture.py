@@ -16,7 +16,8 @@ PACKAGE = Path(__file__).resolve().parents[1] / "planing_env"
 ROOT = PACKAGE.name
 
 PHYSICS = ("hull", "seaway", "spectra", "presets", "units", "datafile", "hydrodynamics", "dynamics", "layout",
-           "forces", "kernel", "equilibrium", "actuators", "wavefield", "comfort", "simulation", "energy", "slamming")
+           "forces", "kernel", "equilibrium", "actuators", "wavefield", "comfort", "simulation", "energy", "slamming",
+           "added_resistance")
 # Rank of each layer; a module may import only from its own rank or below. Modules not named here
 # (the package root, validation, benchmark, results, readme, _compile) are checked for cycles only.
 LAYERS = {"physics": 0, "envs": 1, "controllers": 2, "agents": 3, "cli": 4}
