@@ -13,6 +13,7 @@ import sys
 import time
 
 from . import __version__
+from .added_resistance import MODELS
 from .spectra import SPECTRUM_NAMES
 from .units import HOUR_S, NAUTICAL_MILE_M
 
@@ -214,7 +215,8 @@ def cmd_irregular(args):
         raise CliError(f"--duration = {args.duration} is outside the valid range (0, 1e6] s")
     sea = IrregularSea(args.spectrum, hs, args.tp, gamma=args.gamma, n_components=args.components)
     stats = irregular_sea_statistics(hull, speed, sea, duration_s=args.duration, seed=args.seed,
-                                     n_strips=args.strips, coefficients=_coefficients(args))
+                                     n_strips=args.strips, coefficients=_coefficients(args),
+                                     added_resistance=args.added_resistance)
     keys = ("mean_peak_cg_g", "mean_peak_bow_g", "a1_10_cg_g", "a1_10_bow_g", "max_cg_g", "max_bow_g",
             "rms_cg_g", "rms_bow_g", "significant_heave_m", "significant_pitch_deg", "mean_trim_deg", "n_impacts",
             "airborne_share", "p_max_kpa", "p_a1_10_kpa", "p_max_station_m")
@@ -223,6 +225,8 @@ def cmd_irregular(args):
     payload["hull"] = hull.name
     payload["spectrum"] = args.spectrum
     payload["seed"] = args.seed
+    if args.added_resistance is not None:
+        payload["added_resistance"] = args.added_resistance
     rows = [f"{k:24s} {v:.5g}" if isinstance(v, float) else f"{k:24s} {v}" for k, v in payload.items()]
     _emit(args, payload, "irregular head sea\n" + "\n".join(rows))
 
@@ -454,6 +458,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--components", type=int, default=100, help="wave components (default 100)")
     p.add_argument("--duration", type=float, default=600.0, help="recorded time after the transient (s)")
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--added-resistance", choices=MODELS, default=None,
+                   help="add an empirical mean added resistance −R_AW along −X (default: none, the strip theory "
+                        "alone, whose own added resistance is near zero or negative): savitsky-brown, Savitsky & "
+                        "Brown's (1976) regression for the Hs (H1/3/b ≤ 0.7; below 0.2 and below V/√L 2 it "
+                        "tapers to 0), or savitsky-brown-extrapolated (its formulas up to H1/3/b 1.0). Towed, the "
+                        "motions are unchanged and the output adds added_resistance_N and mean_tow_force_N "
+                        "(docs/physics.md §5)")
     p.set_defaults(func=cmd_irregular)
 
     p = sub.add_parser("validate", help="fidelity report: the model against Fridsma, Zarnick and Savitsky")

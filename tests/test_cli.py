@@ -73,6 +73,28 @@ def test_irregular_json(capsys):
     assert 0.0 <= d["airborne_share"] < 1.0
 
 
+def test_irregular_with_the_empirical_added_resistance(capsys):
+    """Towed, the option leaves the motions alone and adds S&B's R_AW to the tow force (docs/physics.md §5)."""
+    from planing_env.added_resistance import savitsky_brown
+    from planing_env.hull import fridsma
+
+    args = ["irregular", "--hull", "fridsma-20", "--lcg", "0.592", "--speed-length-ratio", "4", "--hs-over-beam",
+            "0.667", "--spectrum", "pm", "--duration", "5", "--seed", "0", "--json"]
+    code, out, _ = run_cli(capsys, *args)
+    assert code == 0
+    off = json.loads(out)
+    assert "added_resistance_N" not in off and "mean_tow_force_N" not in off
+    code, out, _ = run_cli(capsys, *args, "--added-resistance", "savitsky-brown")
+    assert code == 0
+    on = json.loads(out)
+    hull = fridsma(20.0, 0.592)
+    expected = savitsky_brown(hull, hull.speed_from_speed_length_ratio(4.0), 0.667 * hull.beam_m)
+    assert on["added_resistance"] == "savitsky-brown"
+    assert on["added_resistance_N"] == pytest.approx(expected, rel=1e-12)
+    assert on["mean_tow_force_N"] > on["added_resistance_N"] > 0.0
+    assert on["a1_10_bow_g"] == off["a1_10_bow_g"] and on["mean_trim_deg"] == off["mean_trim_deg"]
+
+
 def test_hull_file(capsys, tmp_path):
     f = tmp_path / "hull.toml"
     f.write_text("length_m = 6.0\nbeam_m = 1.8\ndeadrise_deg = 20\nmass_kg = 1400\nlcg_from_stem = 0.62\n"
@@ -90,6 +112,9 @@ def test_hull_file(capsys, tmp_path):
         (["rao", "--speed-length-ratio", "4", "--wave-height-over-beam", "-1"], "wave-height"),
         (["rao", "--speed-length-ratio", "4", "--wavelength-over-length", "0.01"], "wavelength_over_length"),
         (["equilibrium", "--hull-file", "/nonexistent.toml", "--speed", "3"], "does not exist"),
+        (["irregular", "--speed-length-ratio", "4", "--hs-over-beam", "0.8", "--added-resistance", "savitsky-brown"],
+         "H1/3/b = 0.8"),
+        (["irregular", "--speed-length-ratio", "6.5", "--added-resistance", "savitsky-brown"], "V/sqrt(L) = 6.5"),
     ],
 )
 def test_bad_arguments_give_one_line_and_exit_2(capsys, args, word):

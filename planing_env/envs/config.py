@@ -13,6 +13,7 @@ import math
 from dataclasses import dataclass, field, fields, make_dataclass, replace
 
 from ..actuators import Actuators, check_trim_device, patrol_10m_actuators
+from ..added_resistance import check_model, model_table
 from ..hull import Hull, patrol_10m
 from ..hydrodynamics import RELEASE_0_1, Coefficients
 from ..spectra import SPECTRUM_NAMES
@@ -169,6 +170,15 @@ class PlaningEnvConfig:
         termination_penalty: reward of a terminating step; None gives the bound that makes terminating
             at least as bad as the worst achievable return from that step on:
             (steps left + 1) × worst per-step reward.
+        added_resistance: an empirical mean added resistance in waves, opt-in (docs/physics.md §5): None
+            (default: the strip theory alone, whose own added resistance is near zero or negative, so a
+            boat at fixed throttle does not slow down in waves), ``"savitsky-brown"`` (Savitsky & Brown's
+            1976 regression, H1/3/b up to 0.7: for the 10 m boat Hs ≤ 1.4 m, so ``hs_range_m`` must stay
+            below that) or ``"savitsky-brown-extrapolated"`` (its formulas up to H1/3/b 1.0, the default
+            Hs range's 2 m). At every reset the hull gets the table R_AW(U) for the episode's Hs
+            (:func:`planing_env.added_resistance.savitsky_brown_table`), applied as −R_AW along −X
+            through the CG from t = 0 (it does not follow ``wave_ramp_s``). Irregular seas only: with
+            ``sea="regular"`` it raises ValueError; in calm water it is zero.
     """
 
     hull: Hull = field(default_factory=patrol_10m)
@@ -206,6 +216,7 @@ class PlaningEnvConfig:
     wave_ramp_s: float = 5.0
     termination_penalty: float | None = None
     parallel_kernel: bool | None = None
+    added_resistance: str | None = None
 
     def __post_init__(self):
         if not isinstance(self.hull, Hull):
@@ -277,6 +288,17 @@ class PlaningEnvConfig:
             _number("termination_penalty", self.termination_penalty, -1e9, 0.0)
         if self.parallel_kernel not in (None, True, False):
             raise ValueError(f"parallel_kernel = {self.parallel_kernel!r} must be None, True or False")
+        if check_model(self.added_resistance) is not None:
+            if self.sea == "regular":
+                raise ValueError(f"added_resistance = {self.added_resistance!r} is a regression for irregular seas "
+                                 "(H1/3); it cannot be used with sea = 'regular'")
+            if self.sea == "irregular":
+                # The table at the top of the Hs range: every check a reset can meet (hull, trims, H1/3/b).
+                try:
+                    model_table(self.added_resistance, self.hull, self.hs_range_m[1])
+                except ValueError as exc:
+                    raise ValueError(f"added_resistance = {self.added_resistance!r} with hs_range_m = "
+                                     f"{self.hs_range_m}: {exc}") from exc
 
     @property
     def history_samples(self) -> int:

@@ -30,6 +30,7 @@ from ..actuators import (
     action_map,
     actuator_rows,
 )
+from ..added_resistance import model_table
 from ..comfort import impact_lowpass_sos, weighting_sos
 from ..seaway import IrregularSea, RegularWave
 from ..units import GRAVITY
@@ -506,6 +507,11 @@ class Fleet:
         else:
             comps = np.zeros((0, 4))
             descriptors = (0.0, 0.0)
+        if cfg.added_resistance is not None:
+            # The empirical added resistance (opt-in): this episode's table, for its hull and Hs.
+            table = model_table(cfg.added_resistance, cfg.hull, hs) if cfg.sea == "irregular" else None
+            dyn.write_added_resistance(b.params[i], table)
+            sea_info["added_resistance"] = cfg.added_resistance
         eq = self.equilibrium(cfg, speed)
         state = np.array(eq.state)
         scale = cfg.perturbation_scale
