@@ -605,6 +605,7 @@ def severe_seas(conditions=SEVERE_CONDITIONS, *, duration_s: float = 300.0, seed
     the smallest dissipation rate (negative: the water created energy).
     """
     from . import energy
+    from .added_resistance import savitsky_brown
     from .hydrodynamics import RELEASE_0_1
     from .seaway import IrregularSea
     from .simulation import seakeeping_statistics, simulate
@@ -613,6 +614,9 @@ def severe_seas(conditions=SEVERE_CONDITIONS, *, duration_s: float = 300.0, seed
     for vl, hs_b, lcg in conditions:
         hull, speed, hs, tp, weight = _severe_condition(vl, hs_b, lcg)
         calm = calm_water_equilibrium(hull, speed, ZARNICK, n_strips=n_strips)
+        # Savitsky & Brown's (1976) R_AW: the yardstick, and what the opt-in empirical term adds to a towed
+        # hull's tow force (exactly, at every step, with the motions unchanged: a test checks it).
+        sb_over_weight = savitsky_brown(hull, speed, hs) / weight
         for rule, coefficients in (("zarnick", ZARNICK), ("clipped-flux (v0)", RELEASE_0_1)):
             runs = []
             for seed in seeds:
@@ -644,6 +648,7 @@ def severe_seas(conditions=SEVERE_CONDITIONS, *, duration_s: float = 300.0, seed
                 "airborne_share": float(np.mean([r["airborne_share"] for r in runs])),
                 "launches": int(sum(r["launches"] for r in runs)),
                 "added_resistance_over_weight": float(np.mean([r["tow"] for r in runs]) - calm.resistance_N / weight),
+                "savitsky_brown_added_resistance_over_weight": sb_over_weight,
                 "exit_flux_work_J": audit.work_J["flux_exit"],
                 "min_dissipation_W": float(audit.dissipation_W.min()),
                 "audit_closure": audit.closure_error,
@@ -660,22 +665,31 @@ def severe_seas_text(rows: list[dict]) -> str:
         "energy from a 10 s audit (30 components).",
         "",
         "| V/√L | H1/3/b | exit rule | finished | max CG rise (m) | max pitch (°) | max bow (g) | bow mean / A1/10 (g) "
-        "| CG mean / A1/10 (g) | airborne | launches | R_AW/W | exit-flux work (J) | min dissipation (W) |",
+        "| CG mean / A1/10 (g) | airborne | launches | R_AW/W: strip theory / with the empirical term / S&B "
+        "| exit-flux work (J) | min dissipation (W) |",
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
+        strip = r["added_resistance_over_weight"]
+        sb = r.get("savitsky_brown_added_resistance_over_weight")
+        with_term = f"{strip + sb:+.3f}" if sb is not None and r["exit_rule"] == "zarnick" else "—"
+        sb = f"{sb:+.3f}" if sb is not None else "—"
         lines.append(
             f"| {r['speed_length_ratio']:g} | {r['wave_height_over_beam']:g} | {r['exit_rule']} | "
             f"{r['finished']}/{r['runs']} | {r['max_cg_rise_m']:.3f} | {r['max_pitch_deg']:.1f} | "
             f"{r['max_bow_g']:.1f} | {r['mean_peak_bow_g']:.2f} / {r['a1_10_bow_g']:.2f} | "
             f"{r['mean_peak_cg_g']:.2f} / {r['a1_10_cg_g']:.2f} | {100 * r['airborne_share']:.1f} % | "
-            f"{r['launches']} | {r['added_resistance_over_weight']:+.3f} | {r['exit_flux_work_J']:.2f} | "
+            f"{r['launches']} | {strip:+.3f} / {with_term} / {sb} | {r['exit_flux_work_J']:.2f} | "
             f"{r['min_dissipation_W']:.3g} |"
         )
     fails = [f"{r['exit_rule']} at V/√L {r['speed_length_ratio']:g}: " + "; ".join(r["failures"])
              for r in rows if r["failures"]]
     if fails:
         lines += ["", "Failures: " + " | ".join(fails)]
+    lines += ["", "R_AW: mean tow force in the sea less the calm-water resistance, over the weight. The strip theory's "
+              "own is near zero or negative (docs/physics.md §6); the empirical term "
+              "(`added_resistance=\"savitsky-brown\"`, off by default) adds Savitsky & Brown's (1976) regression, "
+              "the last figure, to the tow force."]
     return "\n".join(lines)
 
 
