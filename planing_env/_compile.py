@@ -47,7 +47,8 @@ OPTIONS = {"nogil": True, "error_model": "numpy", "fastmath": FASTMATH}
 PACKAGE_DIR = Path(__file__).resolve().parent
 KEEP = 3  # hash directories kept per cache root: the current one and the two used last before it
 QUIET_ENV = "PLANING_ENV_QUIET"
-COMPILE_MESSAGE = "planing-env: compiling the physics kernel (first use after install or an edit, ~30 s)…"
+COMPILE_MESSAGE = ("planing-env: compiling the physics kernel (first use after install or an edit, ~30 s; "
+                   "`planing-env compile` does it ahead)…")
 
 _HASH_DIR = re.compile(r"numba-[0-9a-f]{16}")
 _RELATIVE_IMPORT = re.compile(r"^[ \t]*from[ \t]+(\.+)([\w.]*)[ \t]+import[ \t]+(\([^)]*\)|[^\n#]*)", re.M)

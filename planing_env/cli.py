@@ -290,6 +290,32 @@ def cmd_drop(args):
     _emit(args, payload, "\n".join([title, *rows, *extra]))
 
 
+def cmd_compile(args):
+    """Compile (or load from the cache) every kernel an env uses: the single env, and the vector env's
+    serial and threaded kernels, so that a first training run or a container image pays it up front."""
+    import gymnasium as gym
+    import numpy as np
+
+    import planing_env  # noqa: F401  (registers the ids)
+
+    from . import _compile  # (not `from ._compile import`: that marks a module as compiled, see _compile)
+
+    t0 = time.perf_counter()
+    env = gym.make("PlaningHull-v1")
+    env.reset(seed=0)
+    env.step(np.zeros(2, dtype=np.float32))
+    t_single = time.perf_counter() - t0
+    for threaded in (False, True):
+        venv = gym.make_vec("PlaningHull-v1", num_envs=2, parallel_kernel=threaded)
+        venv.reset(seed=0)
+        venv.step(np.zeros((2, 2), dtype=np.float32))
+    total = time.perf_counter() - t0
+    where = _compile.cache_dir()
+    payload = {"single_env_s": t_single, "total_s": total, "cache_dir": str(where) if where else None}
+    _emit(args, payload, f"compiled in {total:.1f} s (the single env in {t_single:.1f} s); cache: "
+                         f"{where if where else 'none (compiled in every process)'}")
+
+
 def cmd_bench(args):
     from .benchmark import run_benchmark
 
@@ -544,6 +570,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--plot", default=None, metavar="DIR", help="write PNG time histories to DIR")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_drop)
+
+    p = sub.add_parser("compile", help="compile the physics kernels now (first use after install), into the cache")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=cmd_compile)
 
     p = sub.add_parser("bench", help="performance report")
     p.add_argument("--quick", action="store_true", help="shorter timings")

@@ -163,3 +163,15 @@ def test_evaluate_speed_matched_results_file(capsys, tmp_path):
     assert names[0] == "fixed" and names[1].startswith("pi@") and names[2].startswith("damping@")
     table = render_results({"evaluate_fixed": doc})
     assert table.count("\n| ") == 4 and "`smoke` grid v1 (1 run of 30 s" in table
+
+
+def test_compile_loads_every_env_kernel_and_names_the_cache(capsys):
+    from planing_env import kernel
+    from planing_env._compile import cache_dir
+
+    assert main(["compile", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["cache_dir"] == (str(cache_dir()) if cache_dir() else None)
+    assert 0.0 < out["single_env_s"] <= out["total_s"]
+    # Both kernels of the vector env are ready: a training run's measured thread choice compiles nothing.
+    assert kernel.advance.signatures and kernel.advance_parallel.signatures

@@ -119,18 +119,18 @@ def first_use_seconds() -> dict:
     import sys
     import tempfile
 
-    from .._compile import COMPILE_MESSAGE, QUIET_ENV
+    from .. import _compile  # (not `from .._compile import`: that marks a module as compiled)
 
     out = {}
     with tempfile.TemporaryDirectory() as cache:
         env = {**os.environ, "NUMBA_CACHE_DIR": cache}
-        env.pop(QUIET_ENV, None)
+        env.pop(_compile.QUIET_ENV, None)
         for label in ("cold", "warm"):
             run = subprocess.run([sys.executable, "-c", FIRST_USE_SCRIPT], env=env, capture_output=True, text=True,
                                  timeout=900, check=True)
             out[f"first_use_{label}_s"] = float(run.stdout.strip().splitlines()[-1])
             if label == "cold":
-                out["first_use_message_printed"] = COMPILE_MESSAGE.split("(")[0].strip() in run.stderr
+                out["first_use_message_printed"] = _compile.COMPILE_MESSAGE.split("(")[0].strip() in run.stderr
     return out
 
 
