@@ -114,7 +114,9 @@ def goal_table(r: dict) -> list[tuple[str, str, str]]:
                      f"the choice ran threaded {100 * r['vector_N64_measured_threaded_share']:.0f}% of its steps"))
     if "ppo_env_share" in r:
         share = r["ppo_env_share"]
-        rows.append(("env share of wall time in a short SB3 PPO run (8 envs)", f"{100 * share:.0f}%",
+        label = (f"env share of wall time in SB3 PPO with the shipped hyperparameters ({r['ppo_n_envs']:.0f} envs)"
+                 if "ppo_n_envs" in r else "env share of wall time in a short SB3 PPO run (8 envs)")
+        rows.append((label, f"{100 * share:.0f}%",
                      f"< {100 * GOAL_PPO_ENV_SHARE:.0f}%: {verdict(share < GOAL_PPO_ENV_SHARE)}"))
     if "first_use_cold_s" in r:
         cold = r["first_use_cold_s"]

@@ -74,12 +74,24 @@ def memory_growth(n_small: int = 10_000, n_large: int = 1_000_000) -> tuple[floa
     return small, large
 
 
-def ppo_env_share(total_steps: int = 4096, n_envs: int = 8) -> dict:
-    """Wall time of a short SB3 PPO run on the native batched env, and the env's share of it."""
+def ppo_env_share(rollouts: int = 2) -> dict:
+    """Wall time of a short SB3 PPO run with the shipped hyperparameters (``agents/hyperparams/ppo.yml``:
+    its n_envs, n_steps, batch size, epochs, network and VecNormalize; PyTorch on one thread, as
+    ``planing-env train`` runs it) on the native batched env, and the env's share of it."""
+    import torch
     from stable_baselines3 import PPO
+    from stable_baselines3.common.vec_env import VecNormalize
 
+    from ..agents.train import _expression, load_hyperparams
     from .sb3 import PlaningHullSB3VecEnv
 
+    hp = load_hyperparams("ppo", "PlaningHull-v1")
+    n_envs = int(hp.pop("n_envs"))
+    hp.pop("n_timesteps", None)
+    policy = hp.pop("policy", "MlpPolicy")
+    normalize = _expression(hp.pop("normalize", False))
+    if "policy_kwargs" in hp:
+        hp["policy_kwargs"] = _expression(hp["policy_kwargs"])
     venv = PlaningHullSB3VecEnv(num_envs=n_envs)
     inner = venv.step_wait
     spent = [0.0]
@@ -91,11 +103,17 @@ def ppo_env_share(total_steps: int = 4096, n_envs: int = 8) -> dict:
         return out
 
     venv.step_wait = timed_step_wait
-    model = PPO("MlpPolicy", venv, n_steps=256, batch_size=256, n_epochs=4, seed=0, device="cpu", verbose=0)
-    t0 = time.perf_counter()
-    model.learn(total_timesteps=total_steps)
-    wall = time.perf_counter() - t0
-    return {"ppo_wall_s": wall, "ppo_env_s": spent[0], "ppo_env_share": spent[0] / wall}
+    wrapped = VecNormalize(venv, **normalize) if normalize else venv
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)
+    try:
+        model = PPO(policy, wrapped, seed=0, device="cpu", verbose=0, **hp)
+        t0 = time.perf_counter()
+        model.learn(total_timesteps=rollouts * n_envs * int(hp["n_steps"]))
+        wall = time.perf_counter() - t0
+    finally:
+        torch.set_num_threads(threads)
+    return {"ppo_wall_s": wall, "ppo_env_s": spent[0], "ppo_env_share": spent[0] / wall, "ppo_n_envs": n_envs}
 
 
 FIRST_USE_SCRIPT = """
@@ -190,7 +208,7 @@ def env_benchmark(quick: bool = False) -> dict:
     rows["native_over_sync_N64"] = rows["vector_N64_hull_steps_per_s"] / rows["sync_vector_N64_hull_steps_per_s"]
     rows.update(_vector_modes_n64(40 if quick else 150, repeats))
     try:
-        rows.update(ppo_env_share(2048 if quick else 8192))
+        rows.update(ppo_env_share(1 if quick else 2))
     except ImportError:
         pass
     small, large = memory_growth(10_000, 100_000 if quick else 1_000_000)
