@@ -75,6 +75,20 @@ def goal_table(r: dict) -> list[tuple[str, str, str]]:
          f"≤ 2: {verdict(r['irregular_over_regular'] <= 2)}"),
         ("real-time factor at model scale (Fridsma model, V/√L = 4)", f"{r['real_time_factor_model_scale']:.0f}", ""),
     ]
+    conv = sorted((float(k.split("_")[1][2:]), int(k.split("_")[2][6:]), v) for k, v in r.items()
+                  if k.startswith("convergence_hs") and k.endswith("_max_abs_percent"))
+    if conv:
+        seas = sorted({hs for hs, _, _ in conv})
+        env_strips = int(r["convergence_env_strips"])
+        for strips in sorted({n for _, n, _ in conv}, reverse=True):
+            values = [v for _hs, n, v in conv if n == strips]  # (conv is sorted by Hs)
+            label = f"{strips} strips{' (the env)' if strips == env_strips else ''}"
+            goal = (f"≤ {GOAL_CONVERGENCE_PERCENT:g}%: {verdict(max(values) <= GOAL_CONVERGENCE_PERCENT)}"
+                    if strips == env_strips else "")
+            rows.append((f"irregular-sea statistics against 80 strips at Courant 0.125, {label}, substep "
+                         f"{1e3 * r['convergence_substep_s']:g} ms: largest difference of bow/CG A1/10 and "
+                         f"significant heave/pitch at Hs " + " / ".join(f"{hs:g}" for hs in seas) + " m",
+                         " / ".join(f"{v:.2f}%" for v in values), goal))
     if "bottom_pressure_cost_percent" in r:
         cost = r["bottom_pressure_cost_percent"]
         rows.append(("bottom-pressure bookkeeping, irregular step with / without it", f"+{cost:.1f}%",
@@ -194,6 +208,51 @@ def model_scale_real_time_factor(seconds: float = 20.0) -> float:
     return n * batch.dt / (time.perf_counter() - t0)
 
 
+CONVERGENCE_METRICS = ("a1_10_bow_g", "a1_10_cg_g", "significant_heave_m", "significant_pitch_deg")
+GOAL_CONVERGENCE_PERCENT = 1.0
+
+
+CONVERGENCE_SEAS = ((1.0, 5.0), (2.0, 7.0))  # JONSWAP (Hs m, T_p s): a middle sea of the env's range and its top
+
+
+def discretisation_convergence(cases=(30, 20, 15), *, seas=CONVERGENCE_SEAS, duration_s: float = 200.0,
+                               seed: int = 0) -> list[dict]:
+    """Irregular-sea statistics of the 10 m boat towed at 30 kn in JONSWAP seas against an 80-strip
+    reference at Courant 0.125, for strip counts at the env's substep (its control step over its
+    substeps, ``PlaningEnvConfig``'s defaults). Per sea and strip count: the Courant number, the relative
+    differences (%) of the bow and CG A1/10 and the significant heave and pitch, and the largest of them.
+    What fewer strips would cost in accuracy, measured (the issue's criterion: within 1%)."""
+    from .envs.config import PlaningEnvConfig
+    from .hull import patrol_10m
+    from .seaway import IrregularSea
+    from .simulation import irregular_sea_statistics
+
+    hull = patrol_10m()
+    speed = 15.4
+    config = PlaningEnvConfig()
+    substep = config.dt / config.n_substeps
+    ref_strips = 80
+    ref_substep = 0.125 * hull.length_m / ref_strips / speed
+    rows = []
+    for hs, tp in seas:
+        sea = IrregularSea("jonswap", hs, tp)
+
+        def run(n_strips, h, sea=sea):
+            return irregular_sea_statistics(hull, speed, sea, duration_s=duration_s, seed=seed, n_strips=n_strips,
+                                            substep_s=h)
+
+        reference = run(ref_strips, ref_substep)
+        for n_strips in cases:
+            stats = run(n_strips, substep)
+            diffs = {k: 100.0 * (stats[k] / reference[k] - 1.0) for k in CONVERGENCE_METRICS}
+            rows.append({"hs_m": hs, "tp_s": tp, "strips": n_strips, "substep_s": substep,
+                         "courant": substep * speed / (hull.length_m / n_strips), "env_strips": config.n_strips,
+                         **{f"{k}_percent": v for k, v in diffs.items()},
+                         "max_abs_percent": max(abs(v) for v in diffs.values()),
+                         **{f"reference_{k}": reference[k] for k in CONVERGENCE_METRICS}})
+    return rows
+
+
 def run_benchmark(*, quick: bool = False, include_env: bool = True) -> BenchmarkResult:
     from .seaway import IrregularSea, RegularWave
 
@@ -220,6 +279,11 @@ def run_benchmark(*, quick: bool = False, include_env: bool = True) -> Benchmark
     res.rows["irregular_components"] = len(irregular)
     res.rows["repeats"] = repeats
     res.rows["real_time_factor_model_scale"] = model_scale_real_time_factor(5.0 if quick else 20.0)
+    convergence = discretisation_convergence(seas=CONVERGENCE_SEAS[:1] if quick else CONVERGENCE_SEAS)
+    for r in convergence:
+        res.rows[f"convergence_hs{r['hs_m']:g}_strips{r['strips']}_max_abs_percent"] = r["max_abs_percent"]
+    res.rows["convergence_env_strips"] = convergence[0]["env_strips"]
+    res.rows["convergence_substep_s"] = convergence[0]["substep_s"]
     res.notes.append(
         "10 m boat (patrol-10m), 30 kn, 40 strips, 20 Hz control; regular: H = 0.5 m, λ = 30 m; irregular: "
         f"JONSWAP Hs = 1 m, Tp = 5 s, {len(irregular)} components. Best of {repeats} × {number} steps."

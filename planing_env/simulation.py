@@ -401,19 +401,20 @@ def irregular_sea_statistics(
     transient_s: float | None = None,
     command: Sequence[float] = (0.0, 0.0, 0.0),
     added_resistance=None,
+    substep_s: float | None = None,
 ) -> dict:
     """Run a hull in an irregular head sea and return :func:`seakeeping_statistics` of the record.
 
     ``duration_s`` is the recorded time after a transient (default 20 √(L/g) s) that is simulated
     first and discarded. The sea is drawn from ``numpy.random.default_rng(seed)``. ``added_resistance``
     as in :func:`simulate`; with it the statistics add ``added_resistance_N``, the table's R_AW at
-    ``speed_mps``, and, towed, the record's ``mean_tow_force_N``.
+    ``speed_mps``, and, towed, the record's ``mean_tow_force_N``. ``substep_s`` as in :func:`simulate`.
     """
     if transient_s is None:
         transient_s = 20.0 * math.sqrt(hull.length_m / GRAVITY)
     hist = simulate(hull, sea, duration_s=duration_s + transient_s, speed_mps=speed_mps, towed=towed,
                     coefficients=coefficients, actuators=actuators, n_strips=n_strips, rng=seed,
-                    command=command, added_resistance=added_resistance)
+                    command=command, added_resistance=added_resistance, substep_s=substep_s)
     if hist.status != dyn.STATUS_OK:
         raise RuntimeError(f"the run stopped at t = {hist.time_s[-1]:.2f} s: {hist.message}")
     stats = seakeeping_statistics(hist, transient_s=transient_s, hull=hull)

@@ -216,3 +216,15 @@ def test_seakeeping_statistics_rejects_a_record_too_short_after_the_transient():
     t, cg = _pulse_train(AMPLITUDES)
     with pytest.raises(ValueError, match="too short"):
         seakeeping_statistics(_history(t, cg, cg), transient_s=DURATION)
+
+
+def test_the_env_discretisation_is_converged_in_an_irregular_sea():
+    """The env's 30 strips at its 5 ms substep against 80 strips at Courant 0.125 (issue 14's criterion:
+    bow and CG A1/10, significant heave and pitch within 1%), towed 10 m boat, JONSWAP Hs 1 m."""
+    from planing_env.benchmark import discretisation_convergence
+    from planing_env.envs.config import PlaningEnvConfig
+
+    (row,) = discretisation_convergence(cases=(PlaningEnvConfig().n_strips,), seas=((1.0, 5.0),))
+    assert row["strips"] == 30 and row["substep_s"] == pytest.approx(0.005)
+    assert row["max_abs_percent"] <= 1.0
+    assert row["reference_a1_10_bow_g"] > 2.0  # a sea with slams, not a calm check
