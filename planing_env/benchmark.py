@@ -91,7 +91,7 @@ def goal_table(r: dict) -> list[tuple[str, str, str]]:
                          " / ".join(f"{v:.2f}%" for v in values), goal))
     if "bottom_pressure_cost_percent" in r:
         cost = r["bottom_pressure_cost_percent"]
-        rows.append(("bottom-pressure bookkeeping, irregular step with / without it", f"+{cost:.1f}%",
+        rows.append(("bottom-pressure bookkeeping, irregular step with / without it", f"{cost:+.1f}%",
                      f"≤ 10%: {verdict(cost <= 10)}"))
     if "PlaningHull-v1_steps_per_s" not in r:
         return rows
@@ -118,14 +118,15 @@ def goal_table(r: dict) -> list[tuple[str, str, str]]:
     rows += [
         ("native vector env, hull-steps/s at N = " + " / ".join(str(n) for n, _ in vector),
          " / ".join(thousands(v) for _, v in vector), ""),
-        ("`SyncVectorEnv` over the same env at N = 64", thousands(r["sync_vector_N64_hull_steps_per_s"]),
-         f"native ≥ {GOAL_NATIVE_OVER_SYNC:g} × sync: {verdict(native >= GOAL_NATIVE_OVER_SYNC, f'{native:.1f} ×')}"),
     ]
     if "vector_N64_serial_hull_steps_per_s" in r:
-        rows.append(("native N = 64, kernel serial / threaded / measured choice (default), interleaved",
-                     " / ".join(thousands(r[f"vector_N64_{m}_hull_steps_per_s"])
-                                for m in ("serial", "threaded", "measured")),
+        rows.append(("native N = 64, kernel serial / threaded / measured choice (the default), interleaved with "
+                     "the sync row", " / ".join(thousands(r[f"vector_N64_{m}_hull_steps_per_s"])
+                                                for m in ("serial", "threaded", "measured")),
                      f"the choice ran threaded {100 * r['vector_N64_measured_threaded_share']:.0f}% of its steps"))
+    rows.append(("`SyncVectorEnv` over the same env at N = 64", thousands(r["sync_vector_N64_hull_steps_per_s"]),
+                 f"native (default) ≥ {GOAL_NATIVE_OVER_SYNC:g} × sync: "
+                 f"{verdict(native >= GOAL_NATIVE_OVER_SYNC, f'{native:.1f} ×')}"))
     if "ppo_env_share" in r:
         share = r["ppo_env_share"]
         label = (f"env share of wall time in SB3 PPO with the shipped hyperparameters ({r['ppo_n_envs']:.0f} envs)"

@@ -153,15 +153,20 @@ def first_use_seconds() -> dict:
 
 
 def _vector_modes_n64(n_steps: int, repeats: int) -> dict:
-    """Native N = 64 with the kernel serial, threaded and on the measured choice, interleaved so that the
-    machine's load falls on all three alike."""
+    """Native N = 64 with the kernel serial, threaded and on the measured choice (the default), and
+    Gymnasium's SyncVectorEnv of the same env, interleaved repeat by repeat so that the machine's load
+    (which moves by 2× within a minute here) falls on all four alike."""
     rows: dict = {}
     envs = {mode: gym.make_vec("PlaningHull-v1", num_envs=64, parallel_kernel=flag)
             for mode, flag in (("serial", False), ("threaded", True), ("measured", None))}
+    envs["sync"] = gym.make_vec("PlaningHull-v1", num_envs=64, vectorization_mode="sync")
     best = dict.fromkeys(envs, 0.0)
     for _ in range(repeats):
         for mode, venv in envs.items():
-            best[mode] = max(best[mode], _vector_hull_steps_per_second(venv, 64, n_steps, 1))
+            steps = max(20, n_steps // 4) if mode == "sync" else n_steps
+            best[mode] = max(best[mode], _vector_hull_steps_per_second(venv, 64, steps, 1))
+    rows["sync_vector_N64_hull_steps_per_s"] = best.pop("sync")
+    rows["native_over_sync_N64"] = best["measured"] / rows["sync_vector_N64_hull_steps_per_s"]
     for mode, rate in best.items():
         rows[f"vector_N64_{mode}_hull_steps_per_s"] = rate
     batch = envs["measured"].unwrapped.fleet.batch
@@ -203,9 +208,6 @@ def env_benchmark(quick: bool = False) -> dict:
         venv = gym.make_vec("PlaningHull-v1", num_envs=size)
         steps = max(20, (n if not quick else 100) // max(1, size // 4))
         rows[f"vector_N{size}_hull_steps_per_s"] = _vector_hull_steps_per_second(venv, size, steps, repeats)
-    sync = gym.make_vec("PlaningHull-v1", num_envs=64, vectorization_mode="sync")
-    rows["sync_vector_N64_hull_steps_per_s"] = _vector_hull_steps_per_second(sync, 64, 30 if quick else 100, repeats)
-    rows["native_over_sync_N64"] = rows["vector_N64_hull_steps_per_s"] / rows["sync_vector_N64_hull_steps_per_s"]
     rows.update(_vector_modes_n64(40 if quick else 150, repeats))
     try:
         rows.update(ppo_env_share(1 if quick else 2))
