@@ -254,6 +254,48 @@ def discretisation_convergence(cases=(30, 20, 15), *, seas=CONVERGENCE_SEAS, dur
     return rows
 
 
+def ppo_env_share(rollouts: int = 2) -> dict:
+    """Wall time of a short SB3 PPO run with the shipped hyperparameters (``agents/hyperparams/ppo.yml``:
+    its n_envs, n_steps, batch size, epochs, network and VecNormalize; PyTorch on one thread, as
+    ``planing-env train`` runs it) on the native batched env, and the env's share of it."""
+    import torch
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    from .agents.train import _expression, load_hyperparams
+    from .envs.sb3 import PlaningHullSB3VecEnv
+
+    hp = load_hyperparams("ppo", "PlaningHull-v1")
+    n_envs = int(hp.pop("n_envs"))
+    hp.pop("n_timesteps", None)
+    policy = hp.pop("policy", "MlpPolicy")
+    normalize = _expression(hp.pop("normalize", False))
+    if "policy_kwargs" in hp:
+        hp["policy_kwargs"] = _expression(hp["policy_kwargs"])
+    venv = PlaningHullSB3VecEnv(num_envs=n_envs)
+    inner = venv.step_wait
+    spent = [0.0]
+
+    def timed_step_wait():
+        t0 = time.perf_counter()
+        out = inner()
+        spent[0] += time.perf_counter() - t0
+        return out
+
+    venv.step_wait = timed_step_wait
+    wrapped = VecNormalize(venv, **normalize) if normalize else venv
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)
+    try:
+        model = PPO(policy, wrapped, seed=0, device="cpu", verbose=0, **hp)
+        t0 = time.perf_counter()
+        model.learn(total_timesteps=rollouts * n_envs * int(hp["n_steps"]))
+        wall = time.perf_counter() - t0
+    finally:
+        torch.set_num_threads(threads)
+    return {"ppo_wall_s": wall, "ppo_env_s": spent[0], "ppo_env_share": spent[0] / wall, "ppo_n_envs": n_envs}
+
+
 def run_benchmark(*, quick: bool = False, include_env: bool = True) -> BenchmarkResult:
     from .seaway import IrregularSea, RegularWave
 
@@ -296,6 +338,10 @@ def run_benchmark(*, quick: bool = False, include_env: bool = True) -> Benchmark
             res.notes.append("environment timings: planing_env.envs not available")
         else:
             res.rows.update(env_benchmark(quick=quick))
+            try:
+                res.rows.update(ppo_env_share(1 if quick else 2))
+            except ImportError:
+                res.notes.append("PPO env share: stable-baselines3 not installed (the agents extra)")
     return res
 
 

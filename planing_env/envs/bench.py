@@ -74,48 +74,6 @@ def memory_growth(n_small: int = 10_000, n_large: int = 1_000_000) -> tuple[floa
     return small, large
 
 
-def ppo_env_share(rollouts: int = 2) -> dict:
-    """Wall time of a short SB3 PPO run with the shipped hyperparameters (``agents/hyperparams/ppo.yml``:
-    its n_envs, n_steps, batch size, epochs, network and VecNormalize; PyTorch on one thread, as
-    ``planing-env train`` runs it) on the native batched env, and the env's share of it."""
-    import torch
-    from stable_baselines3 import PPO
-    from stable_baselines3.common.vec_env import VecNormalize
-
-    from ..agents.train import _expression, load_hyperparams
-    from .sb3 import PlaningHullSB3VecEnv
-
-    hp = load_hyperparams("ppo", "PlaningHull-v1")
-    n_envs = int(hp.pop("n_envs"))
-    hp.pop("n_timesteps", None)
-    policy = hp.pop("policy", "MlpPolicy")
-    normalize = _expression(hp.pop("normalize", False))
-    if "policy_kwargs" in hp:
-        hp["policy_kwargs"] = _expression(hp["policy_kwargs"])
-    venv = PlaningHullSB3VecEnv(num_envs=n_envs)
-    inner = venv.step_wait
-    spent = [0.0]
-
-    def timed_step_wait():
-        t0 = time.perf_counter()
-        out = inner()
-        spent[0] += time.perf_counter() - t0
-        return out
-
-    venv.step_wait = timed_step_wait
-    wrapped = VecNormalize(venv, **normalize) if normalize else venv
-    threads = torch.get_num_threads()
-    torch.set_num_threads(1)
-    try:
-        model = PPO(policy, wrapped, seed=0, device="cpu", verbose=0, **hp)
-        t0 = time.perf_counter()
-        model.learn(total_timesteps=rollouts * n_envs * int(hp["n_steps"]))
-        wall = time.perf_counter() - t0
-    finally:
-        torch.set_num_threads(threads)
-    return {"ppo_wall_s": wall, "ppo_env_s": spent[0], "ppo_env_share": spent[0] / wall, "ppo_n_envs": n_envs}
-
-
 FIRST_USE_SCRIPT = """
 import time
 t0 = time.perf_counter()
@@ -209,10 +167,6 @@ def env_benchmark(quick: bool = False) -> dict:
         steps = max(20, (n if not quick else 100) // max(1, size // 4))
         rows[f"vector_N{size}_hull_steps_per_s"] = _vector_hull_steps_per_second(venv, size, steps, repeats)
     rows.update(_vector_modes_n64(40 if quick else 150, repeats))
-    try:
-        rows.update(ppo_env_share(1 if quick else 2))
-    except ImportError:
-        pass
     small, large = memory_growth(10_000, 100_000 if quick else 1_000_000)
     rows["rss_mb_after_1e4_steps"] = small
     rows[f"rss_mb_after_{'1e5' if quick else '1e6'}_steps"] = large
