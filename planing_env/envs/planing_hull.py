@@ -127,11 +127,13 @@ class PlaningHullEnv(gym.Env):
     ``gym.make("planing_env:PlaningHull-v1", render_mode=None, config=None, **changes)``: ``config`` is
     a :class:`~planing_env.envs.config.PlaningEnvConfig`; keyword ``changes`` replace its fields (e.g.
     ``control_hz=10``, ``hs_range_m=(1, 2)``, ``trim_device="drive"``, ``reward={"slam": 1.0}``,
-    ``wave_preview_m=(10, 20, 40)``). ``reset(seed, options)``: options override the sea state
-    (``hs_m``, ``tp_s``, ``wave_height_m``, ``wavelength_m``, ``sea_seed``, or their ranges), the
-    initial speed (``initial_speed_mps`` or ``initial_speed_range_mps``) and the hull (``hull={...}``
-    fields) for one episode. ``render_mode``: ``"rgb_array"`` (side view, headless) or ``"human"``;
-    ``render_fps`` equals the control rate.
+    ``wave_preview_m=(10, 20, 40)``; ``added_resistance="savitsky-brown"``, an opt-in empirical added
+    resistance in waves that the strip theory lacks, off in every registered id). ``reset(seed,
+    options)``: options override the sea state (``hs_m``, ``tp_s``, ``wave_height_m``,
+    ``wavelength_m``, ``sea_seed``, or their ranges), the initial speed (``initial_speed_mps`` or
+    ``initial_speed_range_mps``) and the hull (``hull={...}`` fields) for one episode.
+    ``render_mode``: ``"rgb_array"`` (side view, headless) or ``"human"``; ``render_fps`` equals the
+    control rate.
 
     ## Version History
 
