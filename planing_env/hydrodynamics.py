@@ -320,9 +320,12 @@ def _node_loads(cpu_cot, half_beam, keel_curvature, crossflow, d_cpu_cot, d_half
             drag * garme, dma_pre * garme, dma_post * garme)
 
 
-@jit(inline="always")
+@jit
 def _group_load(group, ld, chine, vn, wn, wn_rate, u_along, pitch_rate, keel_curvature):
-    """The part ``group`` (a ``G_*`` code ≥ 0) of a node's sectional load ``ld`` (:func:`_node_loads`)."""
+    """The part ``group`` (a ``G_*`` code ≥ 0) of a node's sectional load ``ld`` (:func:`_node_loads`).
+
+    Called, not inlined: only the energy audit asks for a group, and five inlined copies of this switch
+    cost the kernel's first compile ~4 s (strip_integrals 6.5 → 3.8 s) for no speed (measured A/B)."""
     ma = ld[LD_ADDED_MASS]
     g = ld[LD_FLUX_POST] if chine else ld[LD_FLUX_PRE]
     if group == 0:
