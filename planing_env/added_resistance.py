@@ -79,16 +79,28 @@ def _outside(name: str, value: float, low: float, high: float, what: str) -> Val
                       f"(1976) added-resistance regression{what}")
 
 
-def _check_hull(hull: Hull) -> None:
-    if not isinstance(hull, Hull):
-        raise ValueError(f"hull must be a planing_env.hull.Hull, got {type(hull).__name__}")
+def range_parameters(hull: Hull, speed_mps: float | None = None, hs_m: float | None = None,
+                     trim_deg: float | None = None) -> dict:
+    """The quantities :data:`SAVITSKY_BROWN_RANGE` bounds, for a hull and those of the condition given."""
     length_ft = hull.length_m / FOOT_M
     values = {
         "L/b": hull.length_m / hull.beam_m,
         "beta_deg": math.degrees(hull.transom_deadrise_rad),
         "Delta_LT/(0.01 L_ft)^3": hull.displacement_N / LONG_TON_N / (0.01 * length_ft) ** 3,
     }
-    for name, value in values.items():
+    if trim_deg is not None:
+        values["tau_deg"] = trim_deg
+    if hs_m is not None:
+        values["H1/3/b"] = hs_m / hull.beam_m
+    if speed_mps is not None:
+        values["V/sqrt(L)"] = hull.speed_length_ratio(speed_mps)
+    return values
+
+
+def _check_hull(hull: Hull) -> None:
+    if not isinstance(hull, Hull):
+        raise ValueError(f"hull must be a planing_env.hull.Hull, got {type(hull).__name__}")
+    for name, value in range_parameters(hull).items():
         low, high = SAVITSKY_BROWN_RANGE[name]
         if not (low * (1 - _TOL) <= value <= high * (1 + _TOL)):
             raise _outside(name, value, low, high, f" (hull {hull.name!r})")
@@ -249,4 +261,5 @@ def resolve(added_resistance, hull: Hull, seaway, towed_speed_mps: float | None 
 
 
 __all__ = ["MODELS", "SAVITSKY_BROWN", "SAVITSKY_BROWN_EXTRAPOLATED", "SAVITSKY_BROWN_RANGE", "AddedResistanceTable",
-           "check_model", "model_table", "resolve", "savitsky_brown", "savitsky_brown_table", "savitsky_trim_deg"]
+           "check_model", "model_table", "range_parameters", "resolve", "savitsky_brown", "savitsky_brown_table",
+           "savitsky_trim_deg"]

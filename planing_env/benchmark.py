@@ -31,6 +31,8 @@ class BenchmarkResult:
         width = max(len(k) for k in self.rows) if self.rows else 10
         lines = [f"planing-env {__version__} benchmark, {date.today().isoformat()}, {platform.machine()}"]
         for k, v in self.rows.items():
+            if isinstance(v, (list, dict)):
+                continue  # structured rows (the convergence table) appear in the goal table below
             lines.append(f"  {k:{width}s}  {v:.4g}" if isinstance(v, float) else f"  {k:{width}s}  {v}")
         lines += [f"  note: {n}" for n in self.notes]
         lines += ["", "figure | value | goal"]
@@ -46,6 +48,7 @@ GOAL_NATIVE_OVER_SYNC = 5.0
 GOAL_PPO_ENV_SHARE = 0.10
 GOAL_FIRST_USE_S = 15.0
 GOAL_NS_PER_STRIP_STAGE = 15.0
+GOAL_CONVERGENCE_PERCENT = 1.0  # irregular-sea statistics against the 80-strip, Courant-0.125 reference
 
 
 def thousands(v: float, step: int = 100) -> str:
@@ -75,18 +78,17 @@ def goal_table(r: dict) -> list[tuple[str, str, str]]:
          f"≤ 2: {verdict(r['irregular_over_regular'] <= 2)}"),
         ("real-time factor at model scale (Fridsma model, V/√L = 4)", f"{r['real_time_factor_model_scale']:.0f}", ""),
     ]
-    conv = sorted((float(k.split("_")[1][2:]), int(k.split("_")[2][6:]), v) for k, v in r.items()
-                  if k.startswith("convergence_hs") and k.endswith("_max_abs_percent"))
+    conv = sorted(r.get("convergence", []), key=lambda c: c["hs_m"])
     if conv:
-        seas = sorted({hs for hs, _, _ in conv})
-        env_strips = int(r["convergence_env_strips"])
-        for strips in sorted({n for _, n, _ in conv}, reverse=True):
-            values = [v for _hs, n, v in conv if n == strips]  # (conv is sorted by Hs)
+        seas = sorted({c["hs_m"] for c in conv})
+        env_strips = conv[0]["env_strips"]
+        for strips in sorted({c["strips"] for c in conv}, reverse=True):
+            values = [c["max_abs_percent"] for c in conv if c["strips"] == strips]
             label = f"{strips} strips{' (the env)' if strips == env_strips else ''}"
             goal = (f"≤ {GOAL_CONVERGENCE_PERCENT:g}%: {verdict(max(values) <= GOAL_CONVERGENCE_PERCENT)}"
                     if strips == env_strips else "")
             rows.append((f"irregular-sea statistics against 80 strips at Courant 0.125, {label}, substep "
-                         f"{1e3 * r['convergence_substep_s']:g} ms: largest difference of bow/CG A1/10 and "
+                         f"{1e3 * conv[0]['substep_s']:g} ms: largest difference of bow/CG A1/10 and "
                          f"significant heave/pitch at Hs " + " / ".join(f"{hs:g}" for hs in seas) + " m",
                          " / ".join(f"{v:.2f}%" for v in values), goal))
     if "bottom_pressure_cost_percent" in r:
@@ -111,9 +113,8 @@ def goal_table(r: dict) -> list[tuple[str, str, str]]:
                      f"{goal}: {verdict(cheetah <= GOAL_STEP_OVER_HALFCHEETAH, f'{cheetah:.2f} ×')}"))
     else:
         rows.append(("MuJoCo `HalfCheetah-v5` steps/s", "not measured (`pip install planing-env[bench]`)", goal))
-    vector = sorted((int(k[len("vector_N"):-len("_hull_steps_per_s")]), v) for k, v in r.items()
-                    if k.startswith("vector_N") and k.endswith("_hull_steps_per_s") and k[len("vector_N"):-len(
-                        "_hull_steps_per_s")].isdigit())
+    sizes = {k: k.removeprefix("vector_N").removesuffix("_hull_steps_per_s") for k in r if k.startswith("vector_N")}
+    vector = sorted((int(n), r[k]) for k, n in sizes.items() if n.isdigit())
     native = r["native_over_sync_N64"]
     rows += [
         ("native vector env, hull-steps/s at N = " + " / ".join(str(n) for n, _ in vector),
@@ -210,9 +211,6 @@ def model_scale_real_time_factor(seconds: float = 20.0) -> float:
 
 
 CONVERGENCE_METRICS = ("a1_10_bow_g", "a1_10_cg_g", "significant_heave_m", "significant_pitch_deg")
-GOAL_CONVERGENCE_PERCENT = 1.0
-
-
 CONVERGENCE_SEAS = ((1.0, 5.0), (2.0, 7.0))  # JONSWAP (Hs m, T_p s): a middle sea of the env's range and its top
 
 
@@ -262,16 +260,11 @@ def ppo_env_share(rollouts: int = 2) -> dict:
     from stable_baselines3 import PPO
     from stable_baselines3.common.vec_env import VecNormalize
 
-    from .agents.train import _expression, load_hyperparams
+    from .agents.train import load_hyperparams, split_hyperparams
     from .envs.sb3 import PlaningHullSB3VecEnv
 
-    hp = load_hyperparams("ppo", "PlaningHull-v1")
-    n_envs = int(hp.pop("n_envs"))
-    hp.pop("n_timesteps", None)
-    policy = hp.pop("policy", "MlpPolicy")
-    normalize = _expression(hp.pop("normalize", False))
-    if "policy_kwargs" in hp:
-        hp["policy_kwargs"] = _expression(hp["policy_kwargs"])
+    setup = split_hyperparams(load_hyperparams("ppo", "PlaningHull-v1"))
+    n_envs, hp = setup.n_envs, setup.model_kwargs
     venv = PlaningHullSB3VecEnv(num_envs=n_envs)
     inner = venv.step_wait
     spent = [0.0]
@@ -283,11 +276,12 @@ def ppo_env_share(rollouts: int = 2) -> dict:
         return out
 
     venv.step_wait = timed_step_wait
-    wrapped = VecNormalize(venv, **normalize) if normalize else venv
+    normalize = setup.normalize
+    wrapped = venv if normalize is False else VecNormalize(venv, gamma=hp.get("gamma", 0.99), **normalize)
     threads = torch.get_num_threads()
     torch.set_num_threads(1)
     try:
-        model = PPO(policy, wrapped, seed=0, device="cpu", verbose=0, **hp)
+        model = PPO(setup.policy, wrapped, seed=0, device="cpu", verbose=0, **hp)
         t0 = time.perf_counter()
         model.learn(total_timesteps=rollouts * n_envs * int(hp["n_steps"]))
         wall = time.perf_counter() - t0
@@ -322,11 +316,7 @@ def run_benchmark(*, quick: bool = False, include_env: bool = True) -> Benchmark
     res.rows["irregular_components"] = len(irregular)
     res.rows["repeats"] = repeats
     res.rows["real_time_factor_model_scale"] = model_scale_real_time_factor(5.0 if quick else 20.0)
-    convergence = discretisation_convergence(seas=CONVERGENCE_SEAS[:1] if quick else CONVERGENCE_SEAS)
-    for r in convergence:
-        res.rows[f"convergence_hs{r['hs_m']:g}_strips{r['strips']}_max_abs_percent"] = r["max_abs_percent"]
-    res.rows["convergence_env_strips"] = convergence[0]["env_strips"]
-    res.rows["convergence_substep_s"] = convergence[0]["substep_s"]
+    res.rows["convergence"] = discretisation_convergence(seas=CONVERGENCE_SEAS[:1] if quick else CONVERGENCE_SEAS)
     res.notes.append(
         "10 m boat (patrol-10m), 30 kn, 40 strips, 20 Hz control; regular: H = 0.5 m, λ = 30 m; irregular: "
         f"JONSWAP Hs = 1 m, Tp = 5 s, {len(irregular)} components. Best of {repeats} × {number} steps."

@@ -419,7 +419,9 @@ class ThreadChoice:
 
     def pick(self) -> int:
         """The mode of the next call: 0 serial, 1 threaded."""
-        for mode in (0, 1):  # warm-up: each mode untimed once, then timed once
+        # Warm-up: each mode untimed once, then timed once; the threaded mode's timed call is the first
+        # probe, which leaves the choice on the faster.
+        for mode in (0, 1):
             if self.calls[mode] < 2:
                 return mode
         if self.since_probe >= self.interval:
@@ -443,8 +445,6 @@ class ThreadChoice:
                 self.interval = self.MIN_PROBE_STEPS
             else:
                 self.interval = min(2 * self.interval, self.MAX_PROBE_STEPS)
-        if min(self.calls) == 2 and self.calls[mode] == 2:  # both warmed up: start on the faster
-            self.current = int(self.cost_s[1] < self.cost_s[0])
 
     @property
     def threaded(self) -> bool:

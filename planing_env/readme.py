@@ -105,18 +105,6 @@ def _signed_range(values: list[float], fmt: str, unit: str, above: str, below: s
     return f"from {fmt.format(min(values))} to {fmt.format(max(values))}{unit} off"
 
 
-def _thousands(v: float, step: int = 100) -> str:
-    """21 912 → '21 900' (rounded to ``step``, thin groups as the README writes them)."""
-    return f"{round(v / step) * step:,.0f}".replace(",", " ")
-
-
-def _verdict(ok: bool, detail: str = "") -> str:
-    word = "met" if ok else "**not met**"
-    if detail:
-        return f"{word} ({detail})" if ok else f"**not met ({detail})**"
-    return word
-
-
 def _dates(docs: list[dict]) -> str:
     dates = sorted({d["date"] for d in docs})
     return dates[0] if len(dates) == 1 else f"{dates[0]} to {dates[-1]}"

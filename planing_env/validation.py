@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from . import __version__
-from .added_resistance import SAVITSKY_BROWN_RANGE  # S&B's range: one copy, in the model's module
+from .added_resistance import SAVITSKY_BROWN_RANGE, range_parameters  # S&B's range: one copy
 from .dynamics import calm_water_equilibrium
 from .hull import Hull, fridsma
 from .hydrodynamics import ZARNICK
@@ -373,15 +373,7 @@ SEAWAY_CONDITIONS = tuple((hs_b, vl) for hs_b in (0.2, 0.444, 0.6) for vl in (3.
 
 def savitsky_brown_outside_range(hull: Hull, speed_mps: float, hs_m: float, trim_deg: float) -> list[str]:
     """The parameters of a condition outside Savitsky & Brown's range (empty: inside), as 'name = value'."""
-    length_ft = hull.length_m / 0.3048
-    values = {
-        "L/b": hull.length_m / hull.beam_m,
-        "tau_deg": trim_deg,
-        "beta_deg": math.degrees(hull.transom_deadrise_rad),
-        "H1/3/b": hs_m / hull.beam_m,
-        "V/sqrt(L)": hull.speed_length_ratio(speed_mps),
-        "Delta_LT/(0.01 L_ft)^3": hull.displacement_N / 9964.0 / (0.01 * length_ft) ** 3,
-    }
+    values = range_parameters(hull, speed_mps, hs_m, trim_deg)
     out = []
     for name, (low, high) in SAVITSKY_BROWN_RANGE.items():
         v = values[name]

@@ -19,6 +19,7 @@ import math
 import shutil
 import sys
 import time
+from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
 
@@ -56,6 +57,33 @@ def _expression(text):
         if isinstance(node, ast.Call) and not (isinstance(node.func, ast.Name) and node.func.id == "dict"):
             raise ValueError(f"only dict(...) calls are allowed in hyperparameter expressions, got {text!r}")
     return eval(compile(tree, "<hyperparams>", "eval"), {"__builtins__": {}}, {"dict": dict})
+
+
+@dataclass
+class HyperparamSetup:
+    """An rl-zoo3 block split into what the training script reads itself and the model's arguments."""
+
+    n_envs: int
+    n_timesteps: int
+    policy: str
+    normalize: dict | bool  # VecNormalize's arguments, or False for none
+    noise_type: str | None
+    noise_std: float
+    model_kwargs: dict  # for the SB3 algorithm (policy_kwargs evaluated)
+
+
+def split_hyperparams(hp: dict) -> HyperparamSetup:
+    """Split a block of :func:`load_hyperparams` (rl-zoo3's keys: n_envs, n_timesteps, policy, normalize,
+    noise_type, noise_std; the rest go to the algorithm)."""
+    hp = dict(hp)
+    normalize = _expression(hp.pop("normalize", False))
+    setup = HyperparamSetup(
+        n_envs=int(hp.pop("n_envs", 1)), n_timesteps=int(hp.pop("n_timesteps", 1e5)),
+        policy=hp.pop("policy", "MlpPolicy"), normalize={} if normalize is True else normalize,
+        noise_type=hp.pop("noise_type", None), noise_std=float(hp.pop("noise_std", 0.1)), model_kwargs=hp)
+    if "policy_kwargs" in hp:
+        hp["policy_kwargs"] = _expression(hp["policy_kwargs"])
+    return setup
 
 
 def _algorithm(algo: str):
@@ -118,21 +146,13 @@ def train(
         import torch
 
         torch.set_num_threads(int(torch_threads))
-    hp = load_hyperparams(algo, env_id, hyperparams)
-    n_envs = int(n_envs or hp.pop("n_envs", 1))
-    hp.pop("n_envs", None)
-    steps = int(total_timesteps or hp.pop("n_timesteps", 1e5))
-    hp.pop("n_timesteps", None)
+    setup = split_hyperparams(load_hyperparams(algo, env_id, hyperparams))
+    n_envs = int(n_envs or setup.n_envs)
+    steps = int(total_timesteps or setup.n_timesteps)
     if steps < 1:
         raise ValueError(f"total_timesteps = {steps} must be positive")
-    policy = hp.pop("policy", "MlpPolicy")
-    normalize = _expression(hp.pop("normalize", False))
-    if normalize is True:
-        normalize = {}
-    if "policy_kwargs" in hp:
-        hp["policy_kwargs"] = _expression(hp["policy_kwargs"])
-    noise_type = hp.pop("noise_type", None)
-    noise_std = float(hp.pop("noise_std", 0.1))
+    policy, normalize, hp = setup.policy, setup.normalize, setup.model_kwargs
+    noise_type, noise_std = setup.noise_type, setup.noise_std
     if noise_type not in (None, "normal"):
         raise ValueError(f"noise_type = {noise_type!r}: only 'normal' is supported")
 

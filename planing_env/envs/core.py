@@ -394,9 +394,7 @@ class Fleet:
         # A fresh reset: no termination, no counting (the limits out of reach).
         self._reset_params = StepParams(max_pitch=1e9, min_speed=-1e9, nose_dive_depth=1e9,
                                         max_steps=int(self.max_steps) + 1, count_step=False, **common)
-        # Bound once: a dispatched call would type the ~40 arrays of these tuples at every step.
-        self._post_step_compiled = entry_point(_post_step, self.all_rows, self._kernel_arrays, self._fleet_arrays,
-                                               self._step_params)
+        self._bind_post_step()
 
     # Every per-hull array of the fleet and of its kernel batch: what copy_rows copies (a test checks that
     # no per-hull array is missing from these lists).
@@ -595,6 +593,10 @@ class Fleet:
 
     def __setstate__(self, state):
         self.__dict__.update(state)
+        self._bind_post_step()
+
+    def _bind_post_step(self) -> None:
+        # Bound once: a dispatched call would type the ~40 arrays of these tuples at every step.
         self._post_step_compiled = entry_point(_post_step, self.all_rows, self._kernel_arrays, self._fleet_arrays,
                                                self._step_params)
 
