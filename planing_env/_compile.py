@@ -21,6 +21,15 @@ old one again. The directory is the first writable of
 and without any, functions are compiled in every process (with a warning). Only directories named
 ``numba-<16 hex digits>`` in those roots are pruned, keeping the ones last used (:data:`KEEP`).
 
+**Reference counts.** numba counts references to every array argument and view a function makes (a
+call into the runtime, an atomic add, per count), and prunes only the pairs it can prove redundant: in
+the RK stage and the strip integrals most survived, ~15% of the kernel's time. The hot path is compiled
+with :data:`jit_noalloc` (numba's ``_nrt=False``): no counts at all. That is safe for a function that
+allocates nothing (numba then refuses to compile an allocation) and returns no array (a caller that
+counts would release a reference it was never given): the arrays it touches belong to its caller,
+alive for the whole call. The entry points that allocate (``kernel.advance``, which copies a hull's
+tables for a thread) keep the counts.
+
 The first compilation of a process prints one line to stderr (``PLANING_ENV_QUIET=1`` silences it).
 Nothing of this runs on a call of an already compiled function: numba consults the cache only when it
 compiles.
@@ -324,16 +333,29 @@ def entry_point(dispatcher, *args):
     return dispatcher.overloads[signature].entry_point
 
 
-def _decorator(func=None, /, *, parallel: bool = False, **options):
+# Every function compiled without reference counts (tests/test_compile.py checks that none returns an array).
+NO_REFCOUNT_DISPATCHERS: list = []
+
+
+def _decorator(func=None, /, *, parallel: bool = False, refcounts: bool = True, **options):
     if func is None:
-        return partial(_decorator, parallel=parallel, **options)
+        return partial(_decorator, parallel=parallel, refcounts=refcounts, **options)
     if parallel:  # (not parallel=False: the options stay exactly numba's defaults)
         options["parallel"] = True
-    return _cached(njit(**{**OPTIONS, **options})(func))
+    if not refcounts:
+        options["_nrt"] = False
+    dispatcher = _cached(njit(**{**OPTIONS, **options})(func))
+    if not refcounts:
+        NO_REFCOUNT_DISPATCHERS.append(dispatcher)
+    return dispatcher
 
 
 jit = partial(_decorator, parallel=False)
 jit.__doc__ = "``numba.njit`` with the package's options and cache; ``@jit`` or ``@jit(inline=...)``."
+jit_noalloc = partial(_decorator, parallel=False, refcounts=False)
+jit_noalloc.__doc__ = ("As :data:`jit`, without numba's reference counting, for the kernel's hot path: the function "
+                       "allocates no array (numba refuses to compile one that does) and returns none; its array "
+                       "arguments and the views it makes are borrowed from the caller. ``@jit_noalloc``.")
 jit_parallel = partial(_decorator, parallel=True)
 jit_parallel.__doc__ = "As :data:`jit`, with ``parallel=True`` (for ``prange`` loops)."
 jit_ordered = partial(_decorator, parallel=False, fastmath=FASTMATH - {"reassoc"})

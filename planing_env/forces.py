@@ -18,7 +18,7 @@ import math
 
 import numpy as np
 
-from ._compile import jit
+from ._compile import jit, jit_noalloc
 from .actuators import (
     AF_KIND,
     N_ACT_FIELDS,
@@ -315,7 +315,7 @@ def _direct_kinematics(y, t, params, nodes, comps, n_comps, kin):
     return sn, c
 
 
-@jit
+@jit_noalloc
 def evaluate_state(y, t, params, nodes, comps, n_comps, work, out, integ):
     """Accelerations and forces (``out`` as in hull_accelerations) at one state, waves evaluated exactly."""
     m = nodes.shape[1]
@@ -377,7 +377,7 @@ def node_pressures(packed: PackedHull, state, t: float = 0.0, components=None) -
     return out
 
 
-@jit
+@jit_noalloc
 def _node_pressures(y, t, params, nodes, comps, n_comps, kin, out):
     sn, c = _direct_kinematics(y, t, params, nodes, comps, n_comps, kin)
     peak_bottom_pressure(nodes, y[S_Z], sn, c, kin, params[P_HORIZONTAL_ORBITAL], y[S_U] * c - y[S_W] * sn,

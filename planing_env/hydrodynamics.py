@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._compile import jit
+from ._compile import jit, jit_noalloc
 
 # Zhao & Faltinsen (1993) similarity solution: pile-up factor C_pu = 1 + z_max/(V t) against deadrise
 # (Faltinsen 2005, Table 8.3).
@@ -320,7 +320,7 @@ def _node_loads(cpu_cot, half_beam, keel_curvature, crossflow, d_cpu_cot, d_half
             drag * garme, dma_pre * garme, dma_post * garme)
 
 
-@jit
+@jit_noalloc
 def _group_load(group, ld, chine, vn, wn, wn_rate, u_along, pitch_rate, keel_curvature):
     """The part ``group`` (a ``G_*`` code ≥ 0) of a node's sectional load ``ld`` (:func:`_node_loads`).
 
@@ -356,7 +356,7 @@ def _slope_lever(xi, zeta, h, s, c):
     return (zeta - 0.5 * max(h, 0.0)) * c - xi * s
 
 
-@jit
+@jit_noalloc
 def strip_integrals(nodes, z, sin_pitch, cos_pitch, kin, horizontal, u_along, v_body, pitch_rate, rho,
                     added_mass_factor, garme_scale, exit_rule, surge_fk, group, out):
     """Penetration of every node and the integrals of the sectional loads over the wet length.
@@ -565,7 +565,6 @@ def strip_integrals(nodes, z, sin_pitch, cos_pitch, kin, horizontal, u_along, v_
     out[I_STEM_DEPTH] = h_b
     out[I_AREA_SLOPE] = s_slope
     out[I_AREA_SLOPE_MOMENT] = s_slope_lever
-    return out
 
 
 @jit(inline="always")
@@ -609,7 +608,7 @@ def chuang_k1(psi_deg):
     return a[0] + psi_deg * (a[1] + psi_deg * (a[2] + psi_deg * (a[3] + psi_deg * (a[4] + psi_deg * a[5]))))
 
 
-@jit
+@jit_noalloc
 def peak_bottom_pressure(nodes, z, sin_pitch, cos_pitch, kin, horizontal, u_along, v_body, pitch_rate, rho,
                          node_pressure):
     """The largest slamming pressure on the bottom (Pa) and the station of it (m forward of the transom; −1

@@ -18,7 +18,7 @@ import time
 import numpy as np
 from numba import prange
 
-from ._compile import jit, jit_parallel
+from ._compile import jit, jit_noalloc, jit_parallel
 from .actuators import AF_HIGH, AF_LOW, AF_RATE, AF_TAU, N_ACT_FIELDS, N_ACTUATORS, lag_gain, lag_step_gain
 from .forces import (
     _apply_ramp,
@@ -125,7 +125,7 @@ def workspace_size(n_nodes: int, n_components: int) -> int:
     )
 
 
-@jit
+@jit_noalloc
 def _stage(y, t, frac, params, nodes, comps, n_comps, gridded, kin_ab, kin, integ, ev, dy):
     """Derivative of the state at time t. A gridded sea comes from ``kin_ab``, the node kinematics at the
     start (0) and end (1) of the substep, blended at ``frac`` of it."""
@@ -162,7 +162,7 @@ def _stage(y, t, frac, params, nodes, comps, n_comps, gridded, kin_ab, kin, inte
         dy[S_ACT + k] = 0.0  # the actuators move between substeps (zero-order hold)
 
 
-@jit
+@jit_noalloc
 def _check_state(y, params):
     for i in range(N_STATE):
         if not math.isfinite(y[i]):
@@ -178,7 +178,7 @@ def _check_state(y, params):
     return STATUS_OK
 
 
-@jit
+@jit_noalloc
 def _record(samples, row, ev, y, params, nodes, kin):
     samples[row, CH_ACC_CG] = ev[EV_ACC_CG]
     samples[row, CH_ACC_BOW] = ev[EV_ACC_BOW]
@@ -199,7 +199,7 @@ def _record(samples, row, ev, y, params, nodes, kin):
     samples[row, CH_PRESSURE_STATION] = station
 
 
-@jit
+@jit_noalloc
 def advance_hull(y, command, t0, params, nodes, comps, n_comps, dt, n_sub, samples, diag, ws, work):
     """Advance one hull by dt in n_sub RK4 substeps; returns the status (0 ok).
 

@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import math
 
-from ._compile import jit
+from ._compile import jit, jit_noalloc
 from .hydrodynamics import NODE_KEEL_ZETA, NODE_XI
 from .units import GRAVITY
 
@@ -61,7 +61,7 @@ def wave_state_size(n_components: int) -> int:
     return W_HEADER + 2 * k + 2 * k + 3 * k + 2 * GRID_MAX_POINTS * k
 
 
-@jit
+@jit_noalloc
 def kinematics_direct(comps, n_comps, x0, dx, t, m, kin):
     """Exact η, w_z, ẇ_z, u_w, u̇_w (rows 0–4 of kin) at m points X_j = x0 + j dx.
 
@@ -120,7 +120,7 @@ def kinematics_direct(comps, n_comps, x0, dx, t, m, kin):
             j += 4
 
 
-@jit
+@jit(inline="always")  # returns views: inlined, they stay inside their caller
 def _views(ws, n_comps):
     k = max(n_comps, 1)
     o = W_HEADER
@@ -134,7 +134,7 @@ def _views(ws, n_comps):
     return phasor, rotation, coef, table
 
 
-@jit
+@jit_noalloc
 def _anchor(comps, n_comps, ws, x_frame, t, u_ref, h):
     """Fresh phasors at time t for a frame at x_frame moving at u_ref, and their substep rotations."""
     phasor, rotation, coef, table = _views(ws, n_comps)
@@ -154,7 +154,7 @@ def _anchor(comps, n_comps, ws, x_frame, t, u_ref, h):
     ws[W_PHASOR_T] = t
 
 
-@jit
+@jit_noalloc
 def _layout(comps, n_comps, nodes, length, ws):
     """Grid points, spacing and E table for this sea and hull; amplitude-weighted coefficients."""
     phasor, rotation, coef, table = _views(ws, n_comps)
@@ -194,7 +194,7 @@ def _layout(comps, n_comps, nodes, length, ws):
     ws[W_POINTS] = n_points
 
 
-@jit
+@jit_noalloc
 def grid_follow(comps, n_comps, nodes, length, x, u, t, h, ws):
     """Make the grid ready for a control step starting at (x, u, t) with substep h.
 
@@ -234,7 +234,7 @@ def grid_follow(comps, n_comps, nodes, length, x, u, t, h, ws):
     ws[W_FRAME_T] = t
 
 
-@jit
+@jit_noalloc
 def grid_advance(ws, n_comps):
     """Rotate every phasor by one substep."""
     phasor, rotation, coef, table = _views(ws, n_comps)
@@ -246,7 +246,7 @@ def grid_advance(ws, n_comps):
     ws[W_PHASOR_T] += ws[W_SUBSTEP]
 
 
-@jit
+@jit_noalloc
 def grid_fields(ws, n_comps, horizontal, scratch, field):
     """The fields at the grid points from the current phasors (field: (5, GRID_MAX_POINTS))."""
     phasor, rotation, coef, table = _views(ws, n_comps)
@@ -311,7 +311,7 @@ def _cubic_stencil(p, n_points):
     return i, w0, w1, w2, w3
 
 
-@jit
+@jit_noalloc
 def kinematics_from_grid_pair(field_a, field_b, ws, s_first, s_step, m, horizontal, kin_ab):
     """Grid fields at two times (the start and end of a substep) interpolated to m nodes at
     s_first + j s_step, cubic (4-point Lagrange) in space with shared weights: ``kin_ab[0]`` from
@@ -332,7 +332,7 @@ def kinematics_from_grid_pair(field_a, field_b, ws, s_first, s_step, m, horizont
             kin_ab[1, r, j] = 0.0
 
 
-@jit
+@jit_noalloc
 def frame_offset(ws, x, t):
     """Position of the hull's reference point x relative to the moving frame at time t (m)."""
     return x - (ws[W_FRAME_X] + ws[W_FRAME_U] * (t - ws[W_FRAME_T]))

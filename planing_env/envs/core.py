@@ -17,7 +17,7 @@ from dataclasses import replace
 import numpy as np
 
 from .. import dynamics as dyn
-from .._compile import entry_point, jit, jit_ordered
+from .._compile import entry_point, jit, jit_noalloc, jit_ordered
 from ..actuators import (
     A_DRIVE,
     A_TAB,
@@ -154,7 +154,7 @@ def observation_bounds(config: PlaningEnvConfig) -> tuple[np.ndarray, np.ndarray
     return np.array(low, dtype=np.float32), np.array(high, dtype=np.float32)
 
 
-@jit
+@jit_noalloc
 def _store_actions(new, actions, prev_actions):
     """prev ← actions, actions ← clip(new, −1, 1); False (and nothing stored) if ``new`` holds NaN or inf."""
     for i in range(new.shape[0]):
@@ -168,7 +168,7 @@ def _store_actions(new, actions, prev_actions):
     return True
 
 
-@jit
+@jit_noalloc
 def _pre_step(actions, rows, act_action, act_low, act_span, commands):
     """Map normalised actions in [-1, 1] to the kernel's commands, one per actuator of the table:
     actuator k follows action ``act_action[k]`` over its hardware range (low + (a + 1)/2 · span), or is
@@ -272,7 +272,7 @@ def _end_row(i, k, f, p):
 
 
 # Without reassociation: the reward is the terms' sum in table order, the same to the last bit in every build.
-@jit_ordered
+@jit_ordered(refcounts=False)
 def _post_step(rows, k, f, p):
     """After a kernel step, for each hull in ``rows``: the step count and speed sum (with
     ``p.count_step``), the step's largest bottom pressure, the observation, the reward terms and the end

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import math
 
-from .._compile import jit
+from .._compile import jit, jit_noalloc
 
 LOC_CG, LOC_BOW, LOC_CREW = 0, 1, 2
 N_LOCATIONS = 3
@@ -59,7 +59,7 @@ def _cascade(sos, state, x):
     return v
 
 
-@jit
+@jit_noalloc
 def process_step(samples, rows, gravity, dt_sample, running_alpha, sos_wk, state_wk, sos_wf, state_wf, sos_lp,
                  state_lp, excursion, threshold_g, peaks, n_peaks, acc, out):
     """Advance the signal state of the hulls in ``rows`` by one control step of samples.
