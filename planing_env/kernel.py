@@ -108,6 +108,7 @@ from .wavefield import (
     grid_follow,
     kinematics_direct,
     kinematics_from_grid_pair,
+    views,
     wave_state_size,
 )
 
@@ -246,9 +247,11 @@ def advance_hull(y, command, t0, params, nodes, comps, n_comps, dt, n_sub, sampl
         return status
     gridded = n_comps > params[P_DIRECT_COMPONENTS]
     horizontal = params[P_HORIZONTAL_ORBITAL] != 0.0
+    # The wave state's arrays, reshaped once a control step (not at each substep's call).
+    phasor, rotation, coef, table = views(ws, n_comps)
     if gridded:
         grid_follow(comps, n_comps, nodes, params[P_LENGTH], y[S_X], y[S_U], t0, h, ws)
-        grid_fields(ws, n_comps, horizontal, scratch, field_a)
+        grid_fields(ws, phasor, coef, table, n_comps, horizontal, scratch, field_a)
     n_points = int(ws[W_POINTS]) if gridded else 0
     if n_comps == 0:
         for r in range(N_FIELD_ROWS):
@@ -263,8 +266,8 @@ def advance_hull(y, command, t0, params, nodes, comps, n_comps, dt, n_sub, sampl
     for sub in range(n_sub):
         t = t0 + sub * h
         if gridded:
-            grid_advance(ws, n_comps)
-            grid_fields(ws, n_comps, horizontal, scratch, field_b)
+            grid_advance(ws, phasor, rotation, n_comps)
+            grid_fields(ws, phasor, coef, table, n_comps, horizontal, scratch, field_b)
             # The nodes barely move in the wave frame within a substep (a few mm against wavelengths of
             # metres): interpolate both ends of the substep at its start positions, with shared weights.
             c_s = math.cos(y[S_PITCH])

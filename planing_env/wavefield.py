@@ -121,7 +121,9 @@ def kinematics_direct(comps, n_comps, x0, dx, t, m, kin):
 
 
 @jit(inline="always")  # returns views: inlined, they stay inside their caller
-def _views(ws, n_comps):
+def views(ws, n_comps):
+    """The phasors (2, K), substep rotations (2, K), amplitude coefficients (3, K) and E table
+    (2, GRID_MAX_POINTS, K) inside the wave state ``ws``."""
     k = max(n_comps, 1)
     o = W_HEADER
     phasor = ws[o : o + 2 * k].reshape((2, k))
@@ -137,7 +139,7 @@ def _views(ws, n_comps):
 @jit_noalloc
 def _anchor(comps, n_comps, ws, x_frame, t, u_ref, h):
     """Fresh phasors at time t for a frame at x_frame moving at u_ref, and their substep rotations."""
-    phasor, rotation, coef, table = _views(ws, n_comps)
+    phasor, rotation, coef, table = views(ws, n_comps)
     for k in range(n_comps):
         om = comps[k, 1]
         wk = comps[k, 2]
@@ -157,7 +159,7 @@ def _anchor(comps, n_comps, ws, x_frame, t, u_ref, h):
 @jit_noalloc
 def _layout(comps, n_comps, nodes, length, ws):
     """Grid points, spacing and E table for this sea and hull; amplitude-weighted coefficients."""
-    phasor, rotation, coef, table = _views(ws, n_comps)
+    phasor, rotation, coef, table = views(ws, n_comps)
     a_max = 0.0
     for k in range(n_comps):
         a_max = max(a_max, comps[k, 0])
@@ -219,7 +221,7 @@ def grid_follow(comps, n_comps, nodes, length, x, u, t, h, ws):
         _anchor(comps, n_comps, ws, x, t, u, h)
         return
     # Q_k e^{ik·shift·ds}, with e^{ik·n·ds} = E_{g+n} conj(E_g) from the table.
-    phasor, rotation, coef, table = _views(ws, n_comps)
+    phasor, rotation, coef, table = views(ws, n_comps)
     g_hi = abs(shift)
     for k in range(n_comps):
         er = table[0, g_hi, k] * table[0, 0, k] + table[1, g_hi, k] * table[1, 0, k]
@@ -235,9 +237,8 @@ def grid_follow(comps, n_comps, nodes, length, x, u, t, h, ws):
 
 
 @jit_noalloc
-def grid_advance(ws, n_comps):
-    """Rotate every phasor by one substep."""
-    phasor, rotation, coef, table = _views(ws, n_comps)
+def grid_advance(ws, phasor, rotation, n_comps):
+    """Rotate every phasor by one substep (``phasor``, ``rotation``: :func:`views` of ``ws``)."""
     for k in range(n_comps):
         pr = phasor[0, k]
         pi = phasor[1, k]
@@ -247,9 +248,9 @@ def grid_advance(ws, n_comps):
 
 
 @jit_noalloc
-def grid_fields(ws, n_comps, horizontal, scratch, field):
-    """The fields at the grid points from the current phasors (field: (5, GRID_MAX_POINTS))."""
-    phasor, rotation, coef, table = _views(ws, n_comps)
+def grid_fields(ws, phasor, coef, table, n_comps, horizontal, scratch, field):
+    """The fields at the grid points from the current phasors (field: (5, GRID_MAX_POINTS); ``phasor``,
+    ``coef``, ``table``: :func:`views` of ``ws``)."""
     n_points = int(ws[W_POINTS])
     # Amplitude-weighted phasors, so the inner loops are pure multiply-adds over k (they vectorise).
     for k in range(n_comps):
@@ -265,7 +266,34 @@ def grid_fields(ws, n_comps, horizontal, scratch, field):
     wi = scratch[3]
     w2r = scratch[4]
     w2i = scratch[5]
-    for g in range(n_points):
+    # Two grid points per pass over k: each weighted phasor is loaded once for both (the sums are
+    # load-bound), and each point's sums are the same multiply-adds in the same order as alone.
+    for g in range(0, n_points - 1, 2):
+        er = table[0, g]
+        ei = table[1, g]
+        fr = table[0, g + 1]
+        fi = table[1, g + 1]
+        eta = 0.0
+        wz = 0.0
+        wzd = 0.0
+        eta_1 = 0.0
+        wz_1 = 0.0
+        wzd_1 = 0.0
+        for k in range(n_comps):
+            eta += ar[k] * er[k] - ai[k] * ei[k]
+            wz += wr[k] * ei[k] + wi[k] * er[k]
+            wzd += w2r[k] * er[k] - w2i[k] * ei[k]
+            eta_1 += ar[k] * fr[k] - ai[k] * fi[k]
+            wz_1 += wr[k] * fi[k] + wi[k] * fr[k]
+            wzd_1 += w2r[k] * fr[k] - w2i[k] * fi[k]
+        field[0, g] = eta
+        field[1, g] = -wz
+        field[2, g] = -wzd
+        field[0, g + 1] = eta_1
+        field[1, g + 1] = -wz_1
+        field[2, g + 1] = -wzd_1
+    if n_points % 2 == 1:
+        g = n_points - 1
         er = table[0, g]
         ei = table[1, g]
         eta = 0.0
