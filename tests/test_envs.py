@@ -124,6 +124,33 @@ def test_vector_env_equals_single_envs():
     assert not te_v.any() and not tr_v.any() and np.all(r_v == 0)  # next-step autoreset
 
 
+def test_the_fused_serial_step_equals_the_separate_calls():
+    """A serial fleet steps in one compiled call (core._serial_step), a threaded one in separate calls: the
+    same numbers to the last bit, with sensor noise, the observation history and autoresets (partial rows)."""
+    from planing_env.envs.vector import PlaningHullVectorEnv
+
+    n = 3
+    kw = dict(num_envs=n, episode_s=1.0, imu_noise_g=0.05, rate_noise_rad_s=0.01, history_s=0.5, history_hz=10.0)
+    fused = PlaningHullVectorEnv(parallel_kernel=False, **kw)
+    separate = PlaningHullVectorEnv(parallel_kernel=True, **kw)
+    assert fused.fleet.batch.thread_choice is None and not fused.fleet.batch.parallel
+    obs_f, _ = fused.reset(seed=7)
+    obs_s, _ = separate.reset(seed=7)
+    assert np.array_equal(obs_f, obs_s)
+    rng = np.random.default_rng(3)
+    for _ in range(45):  # crosses the autoreset at step 20
+        actions = rng.uniform(-1, 1, (n, 2)).astype(np.float32)
+        out_f = fused.step(actions)
+        out_s = separate.step(actions)
+        for a, b in zip(out_f[:4], out_s[:4]):
+            assert np.array_equal(a, b)
+        info_f, info_s = out_f[4], out_s[4]
+        assert info_f.keys() == info_s.keys()
+        for key in ("reward_comfort", "bottom_pressure_kpa", "speed_mps"):
+            assert np.array_equal(info_f[key], info_s[key])
+    assert separate.fleet.batch.threaded_calls > 0
+
+
 def test_sb3_adapter_equals_single_env_and_reports_terminal_observations():
     venv = PlaningHullSB3VecEnv(num_envs=2, episode_s=1.0)
     venv.seed(7)

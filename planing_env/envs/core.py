@@ -104,6 +104,11 @@ StepParams = namedtuple(
     "fixed_penalty use_fixed_penalty count_step",
 )
 
+# What the fused serial step (:func:`_serial_step`) adds: the kernel's other arrays and the signal state.
+BatchArrays = namedtuple("BatchArrays", "commands params nodes wave_state work")
+SignalArrays = namedtuple("SignalArrays", "sos_wk state_wk sos_wf state_wf sos_lp state_lp excursion peaks n_peaks acc")
+ActionMap = namedtuple("ActionMap", "action low span")
+
 PEAK_CAPACITY = 4096  # impact peaks kept per location and episode (all are counted)
 STATUS_HOLD = -1  # a row the kernel must not advance this call
 
@@ -296,6 +301,22 @@ def _post_step(rows, k, f, p):
         _end_row(i, k, f, p)
 
 
+# (with reference counts: numba compiles a callee that does not choose with its caller's, and the kernel's
+# entry point allocates a thread's private copies)
+@jit
+def _serial_step(rows, am, k, kb, dt, n_sub, sg, gravity, dt_sample, running_alpha, threshold_g, f, p):
+    """One control step of the hulls in ``rows`` in one call: the commands, the serial kernel, the signals
+    and :func:`_post_step`, each the function the separate calls run (the same numbers to the last bit);
+    what a step of few hulls saves is the crossings from Python and their argument unboxing."""
+    _pre_step(f.actions, rows, am.action, am.low, am.span, kb.commands)
+    dyn.advance(k.states, kb.commands, k.times, kb.params, kb.nodes, k.waves, k.n_waves, dt, n_sub, k.samples,
+                k.diag, k.status, kb.wave_state, kb.work, False)
+    sig.process_step(k.samples, rows, gravity, dt_sample, running_alpha, sg.sos_wk, sg.state_wk, sg.sos_wf,
+                     sg.state_wf, sg.sos_lp, sg.state_lp, sg.excursion, threshold_g, sg.peaks, sg.n_peaks, sg.acc,
+                     f.sig_out)
+    _post_step(rows, k, f, p)
+
+
 class Fleet:
     """N hulls, their seas, signal filters and episode bookkeeping (see the module docstring)."""
 
@@ -394,6 +415,10 @@ class Fleet:
         # A fresh reset: no termination, no counting (the limits out of reach).
         self._reset_params = StepParams(max_pitch=1e9, min_speed=-1e9, nose_dive_depth=1e9,
                                         max_steps=int(self.max_steps) + 1, count_step=False, **common)
+        self._batch_arrays = BatchArrays(b.commands, b.params, b.nodes, b.wave_state, b.work)
+        self._signal_arrays = SignalArrays(self.sos_wk, self.state_wk, self.sos_wf, self.state_wf, self.sos_lp,
+                                           self.state_lp, self.excursion, self.peaks, self.n_peaks, self.acc)
+        self._action_map = ActionMap(self._act_action, self._act_low, self._act_span)
         self._bind_post_step()
 
     # Every per-hull array of the fleet and of its kernel batch: what copy_rows copies (a test checks that
@@ -589,6 +614,7 @@ class Fleet:
     def __getstate__(self):
         state = self.__dict__.copy()
         state.pop("_post_step_compiled")  # machine code does not pickle; bound again on load
+        state.pop("_serial_step_compiled")
         return state
 
     def __setstate__(self, state):
@@ -599,6 +625,11 @@ class Fleet:
         # Bound once: a dispatched call would type the ~40 arrays of these tuples at every step.
         self._post_step_compiled = entry_point(_post_step, self.all_rows, self._kernel_arrays, self._fleet_arrays,
                                                self._step_params)
+        b = self.batch
+        self._serial_step_rest = (self._action_map, self._kernel_arrays, self._batch_arrays, b.dt, b.n_substeps,
+                                  self._signal_arrays, GRAVITY, 1.0 / self.fs, self.running_alpha,
+                                  float(self.config.slam_threshold_g), self._fleet_arrays, self._step_params)
+        self._serial_step_compiled = entry_point(_serial_step, self.all_rows, *self._serial_step_rest)
 
     def _finish_rows(self, rows: np.ndarray, params) -> None:
         """:func:`_post_step` on the fleet's arrays, through the bound entry point when ``rows`` has the
@@ -622,6 +653,9 @@ class Fleet:
     def step_rows(self, rows: np.ndarray) -> None:
         """Advance the hulls in ``rows`` by one control step with the stored actions."""
         b = self.batch
+        if b.thread_choice is None and not b.parallel and rows.dtype == np.int64 and rows.flags.c_contiguous:
+            self._step_rows_serial(rows)
+            return
         _pre_step(self.actions, rows, self._act_action, self._act_low, self._act_span, b.commands)
         if rows.shape[0] != self.n:
             hold = np.ones(self.n, dtype=bool)
@@ -640,6 +674,29 @@ class Fleet:
             # The observation before this step enters the history (after _post_step, obs is the new one).
             previous = self.obs[rows][:, HISTORY_CHANNELS]
         self._finish_rows(rows, self._step_params)
+        if self.history_n:
+            h = self.history
+            h[rows, :, 1:] = h[rows, :, :-1]
+            h[rows, :, 0] = previous
+            self._observe_history(rows)
+
+    def _step_rows_serial(self, rows: np.ndarray) -> None:
+        """:meth:`step_rows` for a serial kernel, in one compiled call (:func:`_serial_step`). The noise is
+        drawn first: nothing else of the step draws from the hulls' generators, so it is the same draw."""
+        b = self.batch
+        self._draw_noise(rows)
+        if self.history_n:
+            previous = self.obs[rows][:, HISTORY_CHANNELS]
+        partial = rows.shape[0] != self.n
+        if partial:
+            hold = np.ones(self.n, dtype=bool)
+            hold[rows] = False
+            saved = b.status[hold].copy()
+            b.status[hold] = STATUS_HOLD
+        self._serial_step_compiled(rows, *self._serial_step_rest)
+        b.calls += 1
+        if partial:
+            b.status[hold] = saved
         if self.history_n:
             h = self.history
             h[rows, :, 1:] = h[rows, :, :-1]
