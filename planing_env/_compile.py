@@ -26,7 +26,8 @@ call into the runtime, an atomic add, per count), and prunes only the pairs it c
 the RK stage and the strip integrals most survived, ~15% of the kernel's time. The hot path is compiled
 with :data:`jit_noalloc` (numba's ``_nrt=False``): no counts at all. That is safe for a function that
 allocates nothing (numba then refuses to compile an allocation) and returns no array (a caller that
-counts would release a reference it was never given): the arrays it touches belong to its caller,
+counts would release a reference it was never given; a build that returns one raises): the arrays it
+touches belong to its caller,
 alive for the whole call. The entry points that allocate (``kernel.advance``, which copies a hull's
 tables for a thread) keep the counts.
 
@@ -333,8 +334,30 @@ def entry_point(dispatcher, *args):
     return dispatcher.overloads[signature].entry_point
 
 
-# Every function compiled without reference counts (tests/test_compile.py checks that none returns an array).
+# Every function compiled without reference counts.
 NO_REFCOUNT_DISPATCHERS: list = []
+
+
+def _holds_array(numba_type) -> bool:
+    from numba.core import types
+
+    if isinstance(numba_type, types.Array):
+        return True
+    return isinstance(numba_type, types.BaseTuple) and any(_holds_array(t) for t in numba_type.types)
+
+
+def _refuse_array_results(dispatcher) -> None:
+    """Make every build of ``dispatcher`` (compiled, or loaded from the cache) fail if it returns an array:
+    a caller that counts references would release one it was never given."""
+    add_overload = dispatcher.add_overload
+
+    def checked_add_overload(cres):
+        if _holds_array(cres.signature.return_type):
+            raise TypeError(f"{dispatcher.py_func.__qualname__} is compiled without reference counts "
+                            f"(jit_noalloc) and must not return an array; it returns {cres.signature.return_type}")
+        add_overload(cres)
+
+    dispatcher.add_overload = checked_add_overload
 
 
 def _decorator(func=None, /, *, parallel: bool = False, refcounts: bool = True, **options):
@@ -345,7 +368,8 @@ def _decorator(func=None, /, *, parallel: bool = False, refcounts: bool = True, 
     if not refcounts:
         options["_nrt"] = False
     dispatcher = _cached(njit(**{**OPTIONS, **options})(func))
-    if not refcounts:
+    if not refcounts and isinstance(dispatcher, Dispatcher):
+        _refuse_array_results(dispatcher)
         NO_REFCOUNT_DISPATCHERS.append(dispatcher)
     return dispatcher
 

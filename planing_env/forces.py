@@ -195,7 +195,7 @@ def added_resistance_force(params, u):
     return params[P_RAW_FORCE + n - 1]
 
 
-@jit(inline="always")
+@jit_noalloc
 def hull_accelerations(y, s, c, params, nodes, kin, integ, out, group):
     """Solve the equations of motion at state y with the water kinematics ``kin`` (8, M) at the nodes.
 

@@ -304,13 +304,14 @@ def _post_step(rows, k, f, p):
 # (with reference counts: numba compiles a callee that does not choose with its caller's, and the kernel's
 # entry point allocates a thread's private copies)
 @jit
-def _serial_step(rows, am, k, kb, dt, n_sub, sg, gravity, dt_sample, running_alpha, threshold_g, f, p):
+def _serial_step(rows, am, k, kb, dt, n_sub, isolate, sg, gravity, dt_sample, running_alpha, threshold_g, f, p):
     """One control step of the hulls in ``rows`` in one call: the commands, the serial kernel, the signals
     and :func:`_post_step`, each the function the separate calls run (the same numbers to the last bit);
-    what a step of few hulls saves is the crossings from Python and their argument unboxing."""
+    what a step of few hulls saves is the crossings from Python and their argument unboxing. ``isolate`` is
+    False, passed in: a literal False would make numba compile a second build of the kernel for it."""
     _pre_step(f.actions, rows, am.action, am.low, am.span, kb.commands)
     dyn.advance(k.states, kb.commands, k.times, kb.params, kb.nodes, k.waves, k.n_waves, dt, n_sub, k.samples,
-                k.diag, k.status, kb.wave_state, kb.work, False)
+                k.diag, k.status, kb.wave_state, kb.work, isolate)
     sig.process_step(k.samples, rows, gravity, dt_sample, running_alpha, sg.sos_wk, sg.state_wk, sg.sos_wf,
                      sg.state_wf, sg.sos_lp, sg.state_lp, sg.excursion, threshold_g, sg.peaks, sg.n_peaks, sg.acc,
                      f.sig_out)
@@ -627,7 +628,7 @@ class Fleet:
                                                self._step_params)
         b = self.batch
         self._serial_step_rest = (self._action_map, self._kernel_arrays, self._batch_arrays, b.dt, b.n_substeps,
-                                  self._signal_arrays, GRAVITY, 1.0 / self.fs, self.running_alpha,
+                                  False, self._signal_arrays, GRAVITY, 1.0 / self.fs, self.running_alpha,
                                   float(self.config.slam_threshold_g), self._fleet_arrays, self._step_params)
         self._serial_step_compiled = entry_point(_serial_step, self.all_rows, *self._serial_step_rest)
 
