@@ -4,7 +4,8 @@ The single env is a fleet of one, the native vector env a fleet of N, the SB3 ad
 with same-step autoreset. Per step, Python validates the actions and calls three compiled functions —
 the physics kernel (:func:`planing_env.dynamics.advance`), the comfort signals
 (:func:`planing_env.envs.signals.process_step`) and :func:`_post_step` (observation, reward terms,
-termination) — so the faces cannot drift apart and a step costs little beyond the physics.
+termination) — so the faces cannot drift apart and a step costs little beyond the physics. A serial
+fleet makes the three in one compiled call (:func:`_serial_step`).
 """
 
 from __future__ import annotations
