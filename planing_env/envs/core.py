@@ -616,7 +616,7 @@ class Fleet:
     def __getstate__(self):
         state = self.__dict__.copy()
         state.pop("_post_step_compiled")  # machine code does not pickle; bound again on load
-        state.pop("_serial_step_compiled")
+        state["_serial_step_compiled"] = None
         return state
 
     def __setstate__(self, state):
@@ -631,7 +631,7 @@ class Fleet:
         self._serial_step_rest = (self._action_map, self._kernel_arrays, self._batch_arrays, b.dt, b.n_substeps,
                                   False, self._signal_arrays, GRAVITY, 1.0 / self.fs, self.running_alpha,
                                   float(self.config.slam_threshold_g), self._fleet_arrays, self._step_params)
-        self._serial_step_compiled = entry_point(_serial_step, self.all_rows, *self._serial_step_rest)
+        self._serial_step_compiled = None  # bound on a serial fleet's first step (a threaded one never needs it)
 
     def _finish_rows(self, rows: np.ndarray, params) -> None:
         """:func:`_post_step` on the fleet's arrays, through the bound entry point when ``rows`` has the
@@ -695,6 +695,8 @@ class Fleet:
             hold[rows] = False
             saved = b.status[hold].copy()
             b.status[hold] = STATUS_HOLD
+        if self._serial_step_compiled is None:
+            self._serial_step_compiled = entry_point(_serial_step, self.all_rows, *self._serial_step_rest)
         self._serial_step_compiled(rows, *self._serial_step_rest)
         b.calls += 1
         if partial:
