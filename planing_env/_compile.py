@@ -27,9 +27,8 @@ the RK stage and the strip integrals most survived, ~15% of the kernel's time. T
 with :data:`jit_noalloc` (numba's ``_nrt=False``): no counts at all. That is safe for a function that
 allocates nothing (numba then refuses to compile an allocation) and returns no array (a caller that
 counts would release a reference it was never given; a build that returns one raises): the arrays it
-touches belong to its caller,
-alive for the whole call. The entry points that allocate (``kernel.advance``, which copies a hull's
-tables for a thread) keep the counts.
+touches belong to its caller, alive for the whole call. The entry points that allocate
+(``kernel.advance``, which copies a hull's tables for a thread) keep the counts.
 
 The first compilation of a process prints one line to stderr (``PLANING_ENV_QUIET=1`` silences it).
 Nothing of this runs on a call of an already compiled function: numba consults the cache only when it

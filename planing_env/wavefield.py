@@ -247,6 +247,19 @@ def grid_advance(ws, phasor, rotation, n_comps):
     ws[W_PHASOR_T] += ws[W_SUBSTEP]
 
 
+@jit(inline="always")
+def _vertical_sums(ar, ai, wr, wi, w2r, w2i, er, ei, n_comps):
+    """η and the two vertical-velocity sums (before their signs) at one grid point of E row (er, ei)."""
+    eta = 0.0
+    wz = 0.0
+    wzd = 0.0
+    for k in range(n_comps):
+        eta += ar[k] * er[k] - ai[k] * ei[k]
+        wz += wr[k] * ei[k] + wi[k] * er[k]
+        wzd += w2r[k] * er[k] - w2i[k] * ei[k]
+    return eta, wz, wzd
+
+
 @jit_noalloc
 def grid_fields(ws, phasor, coef, table, n_comps, horizontal, scratch, field):
     """The fields at the grid points from the current phasors (field: (5, GRID_MAX_POINTS); ``phasor``,
@@ -292,17 +305,9 @@ def grid_fields(ws, phasor, coef, table, n_comps, horizontal, scratch, field):
         field[0, g + 1] = eta_1
         field[1, g + 1] = -wz_1
         field[2, g + 1] = -wzd_1
-    if n_points % 2 == 1:
+    if n_points % 2 == 1:  # the last point alone: the sums of the pair loop, for one point
         g = n_points - 1
-        er = table[0, g]
-        ei = table[1, g]
-        eta = 0.0
-        wz = 0.0
-        wzd = 0.0
-        for k in range(n_comps):
-            eta += ar[k] * er[k] - ai[k] * ei[k]
-            wz += wr[k] * ei[k] + wi[k] * er[k]
-            wzd += w2r[k] * er[k] - w2i[k] * ei[k]
+        eta, wz, wzd = _vertical_sums(ar, ai, wr, wi, w2r, w2i, table[0, g], table[1, g], n_comps)
         field[0, g] = eta
         field[1, g] = -wz
         field[2, g] = -wzd

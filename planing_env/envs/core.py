@@ -653,41 +653,15 @@ class Fleet:
             raise ValueError(f"action must be finite, got {actions!r}")
 
     def step_rows(self, rows: np.ndarray) -> None:
-        """Advance the hulls in ``rows`` by one control step with the stored actions."""
+        """Advance the hulls in ``rows`` by one control step with the stored actions.
+
+        A serial kernel makes the step in one compiled call (:func:`_serial_step`), a threaded one in
+        three (its thread choice times the kernel alone): the same functions, the same numbers. The noise
+        is drawn first: nothing else of the step draws from the hulls' generators."""
         b = self.batch
-        if b.thread_choice is None and not b.parallel and rows.dtype == np.int64 and rows.flags.c_contiguous:
-            self._step_rows_serial(rows)
-            return
-        _pre_step(self.actions, rows, self._act_action, self._act_low, self._act_span, b.commands)
-        if rows.shape[0] != self.n:
-            hold = np.ones(self.n, dtype=bool)
-            hold[rows] = False
-            saved = b.status[hold].copy()
-            b.status[hold] = STATUS_HOLD
-            b.step()
-            b.status[hold] = saved
-        else:
-            b.step()
-        sig.process_step(b.samples, rows, GRAVITY, 1.0 / self.fs, self.running_alpha, self.sos_wk, self.state_wk,
-                         self.sos_wf, self.state_wf, self.sos_lp, self.state_lp, self.excursion,
-                         self.config.slam_threshold_g, self.peaks, self.n_peaks, self.acc, self.sig_out)
         self._draw_noise(rows)
         if self.history_n:
             # The observation before this step enters the history (after _post_step, obs is the new one).
-            previous = self.obs[rows][:, HISTORY_CHANNELS]
-        self._finish_rows(rows, self._step_params)
-        if self.history_n:
-            h = self.history
-            h[rows, :, 1:] = h[rows, :, :-1]
-            h[rows, :, 0] = previous
-            self._observe_history(rows)
-
-    def _step_rows_serial(self, rows: np.ndarray) -> None:
-        """:meth:`step_rows` for a serial kernel, in one compiled call (:func:`_serial_step`). The noise is
-        drawn first: nothing else of the step draws from the hulls' generators, so it is the same draw."""
-        b = self.batch
-        self._draw_noise(rows)
-        if self.history_n:
             previous = self.obs[rows][:, HISTORY_CHANNELS]
         partial = rows.shape[0] != self.n
         if partial:
@@ -695,12 +669,20 @@ class Fleet:
             hold[rows] = False
             saved = b.status[hold].copy()
             b.status[hold] = STATUS_HOLD
-        if self._serial_step_compiled is None:
-            self._serial_step_compiled = entry_point(_serial_step, self.all_rows, *self._serial_step_rest)
-        self._serial_step_compiled(rows, *self._serial_step_rest)
-        b.calls += 1
+        if b.thread_choice is None and not b.parallel and rows.dtype == np.int64 and rows.flags.c_contiguous:
+            if self._serial_step_compiled is None:
+                self._serial_step_compiled = entry_point(_serial_step, self.all_rows, *self._serial_step_rest)
+            self._serial_step_compiled(rows, *self._serial_step_rest)
+            b.calls += 1
+        else:
+            _pre_step(self.actions, rows, self._act_action, self._act_low, self._act_span, b.commands)
+            b.step()
+            sig.process_step(b.samples, rows, GRAVITY, 1.0 / self.fs, self.running_alpha, self.sos_wk,
+                             self.state_wk, self.sos_wf, self.state_wf, self.sos_lp, self.state_lp, self.excursion,
+                             self.config.slam_threshold_g, self.peaks, self.n_peaks, self.acc, self.sig_out)
+            self._finish_rows(rows, self._step_params)
         if partial:
-            b.status[hold] = saved
+            b.status[hold] = saved  # (process_step and _post_step read only the stepped rows' status)
         if self.history_n:
             h = self.history
             h[rows, :, 1:] = h[rows, :, :-1]
