@@ -113,6 +113,13 @@ def goal_table(r: dict) -> list[tuple[str, str, str]]:
                      f"{goal}: {verdict(cheetah <= GOAL_STEP_OVER_HALFCHEETAH, f'{cheetah:.2f} ×')}"))
     else:
         rows.append(("MuJoCo `HalfCheetah-v5` steps/s", "not measured (`pip install planing-env[bench]`)", goal))
+    if "PlaningHull-v1_kernel_only_steps_per_s" in r:
+        floors = f"{r['kernel_only_over_pendulum']:.1f} × Pendulum"
+        if "kernel_only_over_halfcheetah" in r:
+            floors += f", {r['kernel_only_over_halfcheetah']:.2f} × HalfCheetah"
+        rows.append(("`PlaningHull-v1`'s kernel alone (`Batch.step` of its one hull: no env Python, signals or "
+                     "bookkeeping), steps/s", thousands(r["PlaningHull-v1_kernel_only_steps_per_s"]),
+                     f"the step ratios if the rest of the step cost nothing: {floors}"))
     sizes = {k: k.removeprefix("vector_N").removesuffix("_hull_steps_per_s") for k in r if k.startswith("vector_N")}
     vector = sorted((int(n), r[k]) for k, n in sizes.items() if n.isdigit())
     native = r["native_over_sync_N64"]
@@ -128,12 +135,22 @@ def goal_table(r: dict) -> list[tuple[str, str, str]]:
     rows.append(("`SyncVectorEnv` over the same env at N = 64", thousands(r["sync_vector_N64_hull_steps_per_s"]),
                  f"native (default) ≥ {GOAL_NATIVE_OVER_SYNC:g} × sync: "
                  f"{verdict(native >= GOAL_NATIVE_OVER_SYNC, f'{native:.1f} ×')}"))
+    if "native_over_sync_N64_kernel_only" in r:
+        rows.append(("the native N = 64 env's kernel alone (`Batch.step`, threads as the default chooses), "
+                     "interleaved with the sync row", thousands(r["vector_N64_kernel_only_hull_steps_per_s"]),
+                     f"native / sync if the native env's Python cost nothing: "
+                     f"{r['native_over_sync_N64_kernel_only']:.1f} ×"))
     if "ppo_env_share" in r:
         share = r["ppo_env_share"]
         label = (f"env share of wall time in SB3 PPO with the shipped hyperparameters ({r['ppo_n_envs']:.0f} envs)"
                  if "ppo_n_envs" in r else "env share of wall time in a short SB3 PPO run (8 envs)")
         rows.append((label, f"{100 * share:.0f}%",
                      f"< {100 * GOAL_PPO_ENV_SHARE:.0f}%: {verdict(share < GOAL_PPO_ENV_SHARE)}"))
+        if "ppo_env_share_kernel_only" in r:
+            rows.append(("the kernel's part of that env time (`Batch.step`)",
+                         f"{100 * r['ppo_kernel_s'] / r['ppo_env_s']:.0f}%",
+                         f"the env share if the rest of the env cost nothing: "
+                         f"{100 * r['ppo_env_share_kernel_only']:.0f}%"))
     if "first_use_cold_s" in r:
         cold = r["first_use_cold_s"]
         message = "a message printed" if r.get("first_use_message_printed") else "**no message**"
@@ -276,6 +293,19 @@ def ppo_env_share(rollouts: int = 2) -> dict:
         return out
 
     venv.step_wait = timed_step_wait
+    # The kernel's part of it (a fleet of 16 or more hulls calls Batch.step; a smaller one steps in one
+    # fused call, which this cannot split): the floor of the env share if the env's Python cost nothing.
+    batch = venv.fleet.batch
+    kernel_step = batch.step
+    in_kernel = [0.0, 0]
+
+    def timed_kernel_step():
+        t0 = time.perf_counter()
+        kernel_step()
+        in_kernel[0] += time.perf_counter() - t0
+        in_kernel[1] += 1
+
+    batch.step = timed_kernel_step
     normalize = setup.normalize
     wrapped = venv if normalize is False else VecNormalize(venv, gamma=hp.get("gamma", 0.99), **normalize)
     threads = torch.get_num_threads()
@@ -287,7 +317,13 @@ def ppo_env_share(rollouts: int = 2) -> dict:
         wall = time.perf_counter() - t0
     finally:
         torch.set_num_threads(threads)
-    return {"ppo_wall_s": wall, "ppo_env_s": spent[0], "ppo_env_share": spent[0] / wall, "ppo_n_envs": n_envs}
+    out = {"ppo_wall_s": wall, "ppo_env_s": spent[0], "ppo_env_share": spent[0] / wall, "ppo_n_envs": n_envs}
+    if in_kernel[1]:
+        out["ppo_kernel_s"] = in_kernel[0]
+        out["ppo_kernel_share"] = in_kernel[0] / wall
+        # With an env that cost only its kernel, the run would be shorter by the rest of the env's time.
+        out["ppo_env_share_kernel_only"] = in_kernel[0] / (wall - spent[0] + in_kernel[0])
+    return out
 
 
 def run_benchmark(*, quick: bool = False, include_env: bool = True) -> BenchmarkResult:

@@ -231,3 +231,31 @@ def test_invalid_kernel_arguments_raise(model):
         batch.set_waves(0, np.zeros((3, 4)))
     with pytest.raises(ValueError, match="finite"):
         batch.set_waves(0, [[np.nan, 1, 1, 0]])
+
+
+def test_a_gridded_step_ignores_what_an_earlier_sea_left_in_the_unused_horizontal_rows():
+    """Without the horizontal orbital velocity the grid writes no u_w rows of the node kinematics; the
+    kernel keeps them zero each control step, so a non-finite value left there changes nothing."""
+    hull = patrol_10m()
+    act = patrol_10m_actuators()
+    eq = dyn.calm_water_equilibrium(hull, 15.4, actuators=act, throttle=0.75)
+    comps = IrregularSea("jonswap", 1.0, 5.0).components(np.random.default_rng(1))
+    assert len(comps) > dyn.DIRECT_COMPONENTS  # a gridded sea
+    records = []
+    for poison in (False, True):
+        packed = dyn.pack(hull, actuators=act)
+        batch = dyn.Batch([packed], dt=0.05, n_substeps=8, max_components=len(comps))
+        batch.states[0] = eq.state
+        batch.commands[0] = (0.75, 0, 0)
+        batch.set_waves(0, comps)
+        m = packed.nodes.shape[1]
+        if poison:  # the kinematics are the workspace's first N_KIN × m floats, row by row
+            batch.work[0, dyn.KIN_UW * m:(dyn.KIN_UW_RATE + 1) * m] = np.nan
+        rec = []
+        for _ in range(10):
+            batch.step()
+            rec.append(batch.samples[0].copy())
+        assert batch.status[0] == 0
+        records.append(np.concatenate(rec))
+    assert np.all(np.isfinite(records[1]))
+    np.testing.assert_array_equal(records[0], records[1])

@@ -52,6 +52,25 @@ def _vector_hull_steps_per_second(env, n_envs: int, n_steps: int, repeats: int) 
     return best
 
 
+def _kernel_hull_steps_per_second(env, n_envs: int, n_steps: int, repeats: int) -> float:
+    """Best hull-steps/s of the env's compiled kernel alone (``Batch.step``: no Python of the env, no
+    signals, no bookkeeping), on the commands of one env step with the gentle actions. Each repeat starts
+    from a reset, and one in which a hull failed (its later steps return at once) is not counted."""
+    fleet = env.unwrapped.fleet
+    batch = fleet.batch
+    best = 0.0
+    for _ in range(repeats):
+        env.reset(seed=0)
+        env.step(_vector_actions(n_envs) if n_envs > 1 else _vector_actions(1)[0])
+        t0 = time.perf_counter()
+        for _ in range(n_steps):
+            batch.step()
+        seconds = time.perf_counter() - t0
+        if np.all(batch.status == 0):
+            best = max(best, n_steps * n_envs / seconds)
+    return best
+
+
 def _rss_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
@@ -118,12 +137,18 @@ def _vector_modes_n64(n_steps: int, repeats: int) -> dict:
     envs = {mode: gym.make_vec("PlaningHull-v1", num_envs=64, parallel_kernel=flag)
             for mode, flag in (("serial", False), ("threaded", True), ("measured", None))}
     envs["sync"] = gym.make_vec("PlaningHull-v1", num_envs=64, vectorization_mode="sync")
+    # The same native env's kernel alone: what native / sync would be if the env's Python cost nothing.
+    envs["kernel"] = gym.make_vec("PlaningHull-v1", num_envs=64)
     best = dict.fromkeys(envs, 0.0)
     for _ in range(repeats):
         for mode, venv in envs.items():
             steps = max(20, n_steps // 4) if mode == "sync" else n_steps
-            best[mode] = max(best[mode], _vector_hull_steps_per_second(venv, 64, steps, 1))
+            rate = (_kernel_hull_steps_per_second if mode == "kernel" else _vector_hull_steps_per_second)
+            best[mode] = max(best[mode], rate(venv, 64, steps, 1))
     rows["sync_vector_N64_hull_steps_per_s"] = best.pop("sync")
+    rows["vector_N64_kernel_only_hull_steps_per_s"] = best.pop("kernel")
+    rows["native_over_sync_N64_kernel_only"] = (rows["vector_N64_kernel_only_hull_steps_per_s"]
+                                                / rows["sync_vector_N64_hull_steps_per_s"])
     rows["native_over_sync_N64"] = best["measured"] / rows["sync_vector_N64_hull_steps_per_s"]
     for mode, rate in best.items():
         rows[f"vector_N64_{mode}_hull_steps_per_s"] = rate
@@ -156,10 +181,16 @@ def env_benchmark(quick: bool = False) -> dict:
         env = gym.make(env_id)
         rows[f"{env_id}_steps_per_s"] = _steps_per_second(env, n, repeats)
     rows["step_cost_over_pendulum"] = rows["pendulum_v1_steps_per_s"] / rows["PlaningHull-v1_steps_per_s"]
+    # The env's kernel alone (the single env's batch of one hull): a floor under the step ratios below,
+    # what they would be if everything of the step outside the compiled kernel cost nothing.
+    rows["PlaningHull-v1_kernel_only_steps_per_s"] = _kernel_hull_steps_per_second(
+        gym.make("PlaningHull-v1"), 1, max(100, n // 4), 4 * repeats)
     cheetah = halfcheetah_steps_per_second(n, repeats)
     if cheetah is not None:
         rows["halfcheetah_v5_steps_per_s"] = cheetah
         rows["step_cost_over_halfcheetah"] = cheetah / rows["PlaningHull-v1_steps_per_s"]
+        rows["kernel_only_over_halfcheetah"] = cheetah / rows["PlaningHull-v1_kernel_only_steps_per_s"]
+    rows["kernel_only_over_pendulum"] = rows["pendulum_v1_steps_per_s"] / rows["PlaningHull-v1_kernel_only_steps_per_s"]
     # Native vector env against Gymnasium's SyncVectorEnv of the same env.
     sizes = (1, 16, 64) if quick else (1, 16, 64, 256)
     for size in sizes:
