@@ -170,6 +170,49 @@ def test_sb3_adapter_equals_single_env_and_reports_terminal_observations():
     assert "episode_metrics" in infos[1]
 
 
+def test_step_infos_hold_the_fleets_arrays_after_the_step_in_key_order_and_types():
+    """The info values come from the compiled post-step; each dict must still read what the fleet's arrays
+    say after the step (the earlier per-key reads), for running and for ended hulls."""
+    from planing_env.envs import core
+
+    venv = PlaningHullSB3VecEnv(num_envs=4, episode_s=1.0)
+    venv.seed(3)
+    venv.reset()
+    fleet = venv.fleet
+    b = fleet.batch
+    rng = np.random.default_rng(0)
+    seen_end = False
+    steps = 0
+    while not seen_end and steps < 20:
+        steps += 1
+        fleet.set_actions(rng.uniform(-1, 1, (4, 2)))
+        fleet.step_rows(fleet.all_rows)
+        infos = fleet.step_infos()
+        for i, info in enumerate(infos):
+            expected = dict(zip(core.REWARD_INFO_KEYS, fleet.terms[i].tolist()))
+            expected |= {
+                "cost": float(fleet.sig_out[i, core.sig.O_SLAM_EXCESS]),
+                "bottom_pressure_kpa": float(fleet.pressure[i] / 1e3),
+                "slams": int(fleet.sig_out[i, core.sig.O_SLAM_COUNT]),
+                "wk_mean_square_crew_m2_s4": float(fleet.sig_out[i, core.sig.O_MEAN_AW2]),
+                "speed_mps": float(b.states[i, dyn.S_U]),
+                "time_s": float(b.times[i]),
+                "distance_m": float(b.states[i, dyn.S_X] - fleet.x_start[i]),
+                "status": int(b.status[i]),
+            }
+            assert list(info)[:len(expected)] == list(expected)
+            assert {k: info[k] for k in expected} == expected
+            assert type(info["slams"]) is int and type(info["status"]) is int
+            assert info == fleet.step_info(i)
+            if fleet.ended[i] != core.END_NONE:
+                seen_end = True
+                assert info["termination_reason"] == core.END_NAMES[int(fleet.ended[i])]
+                assert info["episode_metrics"] == fleet.episode_metrics(i)
+            else:
+                assert "termination_reason" not in info
+    assert seen_end and steps == 20  # the 1 s episodes end at step 20
+
+
 def test_reward_terms_and_cost_in_info_also_at_reset():
     env = PlaningHullEnv(**SHORT)
     _, info = env.reset(seed=0)

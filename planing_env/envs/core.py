@@ -72,6 +72,13 @@ R_PROGRESS, R_COMFORT, R_SLAM, R_EFFORT, R_PRESSURE, R_VDV, R_SLAM_BOW, R_VDV4, 
     for n in ("progress", "comfort", "slam", "effort", "pressure", "vdv", "slam_bow", "vdv4", "making_way"))
 VDV4_SCALE = 1.0 / (4.0 * VDV_REFERENCE_M_S175**3)
 REWARD_INFO_KEYS = tuple(f"reward_{name}" for name in REWARD_TERMS)
+# A step's info dict, in this order: the compiled post-step writes its values into one row per hull
+# (``Fleet.info_values``), so that a dict is one list conversion and a zip, not a dozen array reads.
+INFO_KEYS = REWARD_INFO_KEYS + ("cost", "bottom_pressure_kpa", "slams", "wk_mean_square_crew_m2_s4", "speed_mps",
+                                "time_s", "distance_m", "status")
+N_INFO = len(INFO_KEYS)
+I_INFO_COST, I_INFO_PRESSURE, I_INFO_SLAMS, I_INFO_AW2, I_INFO_SPEED, I_INFO_TIME, I_INFO_DISTANCE, I_INFO_STATUS = (
+    range(N_TERMS, N_INFO))
 # Kernel layouts the compiled step reads (module constants compile to literals).
 S_X, S_Z, S_PITCH, S_U, S_W, S_Q = dyn.S_X, dyn.S_Z, dyn.S_PITCH, dyn.S_U, dyn.S_W, dyn.S_Q
 S_ACT = dyn.S_ACT
@@ -97,7 +104,7 @@ KernelArrays = namedtuple("KernelArrays", "states times diag status samples wave
 FleetArrays = namedtuple(
     "FleetArrays",
     "sig_out actions prev_actions target_speed noise sea_obs obs terms raw reward ended steps speed_sum pressure "
-    "pressure_peaks n_pressure",
+    "pressure_peaks n_pressure x_start info_values",
 )
 StepParams = namedtuple(
     "StepParams",
@@ -277,12 +284,29 @@ def _end_row(i, k, f, p):
     f.ended[i] = end
 
 
+@jit(inline="always")
+def _info_row(i, k, f):
+    """The values of hull i's info dict (``INFO_KEYS`` order; the counts as floats, the pressure in Pa)."""
+    v = f.info_values[i]
+    for term in range(f.terms.shape[1]):
+        v[term] = f.terms[i, term]
+    v[I_INFO_COST] = f.sig_out[i, sig.O_SLAM_EXCESS]
+    v[I_INFO_PRESSURE] = f.pressure[i]  # in Pa: kPa in Python (arcp would make the division a product)
+    v[I_INFO_SLAMS] = f.sig_out[i, sig.O_SLAM_COUNT]
+    v[I_INFO_AW2] = f.sig_out[i, sig.O_MEAN_AW2]
+    v[I_INFO_SPEED] = k.states[i, S_U]
+    v[I_INFO_TIME] = k.times[i]
+    v[I_INFO_DISTANCE] = k.states[i, S_X] - f.x_start[i]
+    v[I_INFO_STATUS] = k.status[i]
+
+
 # Without reassociation: the reward is the terms' sum in table order, the same to the last bit in every build.
 @jit_ordered(refcounts=False)
 def _post_step(rows, k, f, p):
     """After a kernel step, for each hull in ``rows``: the step count and speed sum (with
     ``p.count_step``), the step's largest bottom pressure, the observation, the reward terms and the end
-    reason. ``k``, ``f``, ``p``: :data:`KernelArrays`, :data:`FleetArrays`, :data:`StepParams`."""
+    reason, and the values of its info dict. ``k``, ``f``, ``p``: :data:`KernelArrays`, :data:`FleetArrays`,
+    :data:`StepParams`."""
     for r in range(rows.shape[0]):
         i = rows[r]
         if p.count_step:
@@ -300,6 +324,7 @@ def _post_step(rows, k, f, p):
         _raw_terms(i, k, f)
         _reward_row(i, f, p)
         _end_row(i, k, f, p)
+        _info_row(i, k, f)
 
 
 # (with reference counts: numba compiles a callee that does not choose with its caller's, and the kernel's
@@ -393,6 +418,7 @@ class Fleet:
         self.target_speed = np.full(self.n, config.target_speed_mps)
         self.sea_obs = np.zeros((self.n, self.n_sea_obs))
         self.x_start = np.zeros(self.n)
+        self.info_values = np.zeros((self.n, N_INFO))
         self.speed_sum = np.zeros(self.n)
         self.episode_info: list[dict] = [{} for _ in range(self.n)]
         self.rngs: list[np.random.Generator] = [np.random.default_rng() for _ in range(self.n)]
@@ -406,7 +432,7 @@ class Fleet:
         self._fleet_arrays = FleetArrays(self.sig_out, self.actions, self.prev_actions, self.target_speed, self.noise,
                                          self.sea_obs, self.obs, self.terms, self.raw_terms, self.reward, self.ended,
                                          self.steps, self.speed_sum, self.pressure, self.pressure_peaks,
-                                         self.n_pressure)
+                                         self.n_pressure, self.x_start, self.info_values)
         common = dict(weights=self.weights, clips=self.clips, signs=self.signs, stem_xi=float(self.stem_xi),
                       preview=self.preview, obs_low=self.obs_low.astype(np.float64),
                       obs_high=self.obs_high.astype(np.float64), worst_reward=float(self.worst_reward),
@@ -430,7 +456,7 @@ class Fleet:
     FLEET_ROW_ARRAYS = ("state_wk", "state_wf", "state_lp", "excursion", "peaks", "n_peaks", "acc", "sig_out", "obs",
                         "history", "terms", "raw_terms", "pressure", "pressure_peaks", "n_pressure", "reward",
                         "ended", "steps", "actions", "prev_actions", "noise", "target_speed", "sea_obs", "x_start",
-                        "speed_sum")
+                        "speed_sum", "info_values")
 
     def copy_rows(self, source: Fleet, i: int, rows=None) -> None:
         """Make hulls ``rows`` (all by default) exact copies of hull ``i`` of ``source``: kernel state,
@@ -692,23 +718,22 @@ class Fleet:
     # ------------------------------------------------------------------------------------------
     def step_info(self, i: int) -> dict:
         """The info dict of hull i after a step."""
-        b = self.batch
-        info = dict(zip(REWARD_INFO_KEYS, self.terms[i].tolist()))  # one conversion, no key formatting per step
-        info |= {
-            "cost": float(self.sig_out[i, sig.O_SLAM_EXCESS]),
-            "bottom_pressure_kpa": float(self.pressure[i] / 1e3),
-            "slams": int(self.sig_out[i, sig.O_SLAM_COUNT]),
-            "wk_mean_square_crew_m2_s4": float(self.sig_out[i, sig.O_MEAN_AW2]),
-            "speed_mps": float(b.states[i, dyn.S_U]),
-            "time_s": float(b.times[i]),
-            "distance_m": float(b.states[i, dyn.S_X] - self.x_start[i]),
-            "status": int(b.status[i]),
-        }
-        end = int(self.ended[i])
+        return self._info(i, self.info_values[i].tolist(), int(self.ended[i]))
+
+    def step_infos(self) -> list[dict]:
+        """The info dicts of every hull after a step of them all (:meth:`step_info` of each)."""
+        return [self._info(i, values, end)
+                for i, (values, end) in enumerate(zip(self.info_values.tolist(), self.ended.tolist()))]
+
+    def _info(self, i: int, values: list, end: int) -> dict:
+        info = dict(zip(INFO_KEYS, values))
+        info["bottom_pressure_kpa"] = values[I_INFO_PRESSURE] / 1e3
+        info["slams"] = int(values[I_INFO_SLAMS])
+        info["status"] = int(values[I_INFO_STATUS])
         if end != END_NONE:
             info["termination_reason"] = END_NAMES[end]
             if end == END_NUMERICAL:
-                info["numerical_failure"] = dyn.STATUS_MESSAGES.get(int(b.status[i]), "unknown")
+                info["numerical_failure"] = dyn.STATUS_MESSAGES.get(int(self.batch.status[i]), "unknown")
             info["episode_metrics"] = self.episode_metrics(i)
         return info
 

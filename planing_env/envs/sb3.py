@@ -66,7 +66,7 @@ class PlaningHullSB3VecEnv(VecEnv):
         ended = fleet.ended.copy()
         rewards = fleet.reward.astype(np.float32).copy()
         dones = ended != END_NONE
-        infos = [fleet.step_info(i) for i in range(self.num_envs)]
+        infos = fleet.step_infos()
         obs = fleet.obs.astype(np.float32)
         finished = np.flatnonzero(dones)
         if finished.size:
