@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -359,7 +360,7 @@ def pack(
         raise ValueError(f"actuators must be an Actuators, got {type(actuators).__name__}")
     if towed_speed_mps is not None and not (math.isfinite(towed_speed_mps) and 0.0 < towed_speed_mps <= 100.0):
         raise ValueError(f"towed_speed_mps = {towed_speed_mps!r} is outside the valid range (0, 100] m/s")
-    nodes = node_table(hull, coefficients, n_strips)
+    nodes = _node_table(hull, coefficients, n_strips)
     p = np.zeros(N_PARAMS)
     p[P_MASS] = hull.mass_kg
     p[P_INERTIA] = hull.pitch_inertia_kg_m2
@@ -400,7 +401,25 @@ def pack(
         raise ValueError(f"wave_ramp_s = {wave_ramp_s!r} is outside the valid range [0, 3600] s")
     p[P_WAVE_RAMP] = wave_ramp_s
     p[P_PRESSURE] = 1.0 if bottom_pressure else 0.0
-    return PackedHull(params=p, nodes=np.ascontiguousarray(nodes))
+    return PackedHull(params=p, nodes=nodes)
+
+
+# An env's reset packs its hull several times (each towed equilibrium of the throttle search): the node
+# table, a function of the frozen hull, coefficients and strip count only, is built once and copied out.
+@lru_cache(maxsize=64)
+def _node_table_memo(hull: Hull, coefficients: Coefficients, n_strips: int) -> np.ndarray:
+    nodes = np.ascontiguousarray(node_table(hull, coefficients, n_strips))
+    nodes.flags.writeable = False
+    return nodes
+
+
+def _node_table(hull: Hull, coefficients: Coefficients, n_strips: int) -> np.ndarray:
+    try:
+        return _node_table_memo(hull, coefficients, n_strips).copy()
+    except TypeError as exc:  # an unhashable argument: build it without the memo
+        if "unhashable" not in str(exc):
+            raise
+        return np.ascontiguousarray(node_table(hull, coefficients, n_strips))
 
 
 def write_added_resistance(params: np.ndarray, table: AddedResistanceTable | None) -> None:

@@ -259,3 +259,19 @@ def test_a_gridded_step_ignores_what_an_earlier_sea_left_in_the_unused_horizonta
         records.append(np.concatenate(rec))
     assert np.all(np.isfinite(records[1]))
     np.testing.assert_array_equal(records[0], records[1])
+
+
+def test_each_pack_owns_its_node_table_though_the_table_is_built_once():
+    """pack memoises the node table (an env's reset packs its hull several times): each packed hull must
+    still get its own writable copy, equal to a fresh build."""
+    from planing_env.hydrodynamics import ZARNICK, node_table
+
+    hull = patrol_10m()
+    first = dyn.pack(hull, n_strips=30)
+    fresh = np.ascontiguousarray(node_table(hull, ZARNICK, 30))
+    np.testing.assert_array_equal(first.nodes, fresh)
+    first.nodes[:] = 0.0  # what a caller may do with its own copy
+    second = dyn.pack(hull, n_strips=30)
+    assert second.nodes.flags.writeable and second.nodes.flags.c_contiguous
+    np.testing.assert_array_equal(second.nodes, fresh)
+    assert dyn.hydrostatic_rest(hull, 30) == dyn.hydrostatic_rest(patrol_10m(), 30)
