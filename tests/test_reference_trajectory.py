@@ -2,11 +2,16 @@
 
 ``tests/data/reference_trajectories.npz`` holds records made by this file's ``make()``: an env rollout, a
 vector-env rollout, a towed regular-wave record, an irregular-sea record and calm-water equilibria. The
-test recomputes them and asserts them bit for bit on the CPU that wrote them (numba compiles for the
-host: another CPU may vectorise, and round, differently), and to 1e-9 elsewhere.
+test recomputes them and asserts them bit for bit on the CPU that wrote them when the kernel comes from
+numba's cache, and to 1e-9 (1e-5 for the long irregular record) otherwise: numba compiles for the host,
+so another CPU may vectorise, and round, differently, and a kernel compiled in the test's own process has
+been measured to round some last bits differently from the same kernel loaded from the cache (rewards
+~1e-12 relative). CI starts from an empty cache, so the bit-for-bit check runs where the cache is warm:
+run the suite twice after a change that claims to leave every number where it was.
 
 A deliberate change of the physics regenerates the file: ``python tests/test_reference_trajectory.py``
-(and says so in the commit).
+with a warm cache (it refuses to write records from a kernel compiled in its own process), and says so
+in the commit.
 """
 
 from __future__ import annotations
@@ -93,22 +98,33 @@ def make() -> dict:
 
 @pytest.mark.skipif(not REFERENCE.exists(), reason="no reference file: run python tests/test_reference_trajectory.py")
 def test_reference_trajectories_are_reproduced():
+    from planing_env import _compile
+
     ref = np.load(REFERENCE)
     now = make()
     assert set(now) == set(ref.files) - {"cpu"}
+    bit_for_bit = str(ref["cpu"]) == _host_cpu() and not _compile._announced
     identical = []
     for key, value in now.items():
         expected = ref[key]
         assert value.shape == expected.shape, key
+        if bit_for_bit:
+            np.testing.assert_array_equal(value, expected, err_msg=key)
         # The long irregular record amplifies last-bit differences (see the module docstring).
         rtol = 1e-5 if key.startswith("irregular") else 1e-8
         np.testing.assert_allclose(value, expected, rtol=rtol, atol=1e-9, err_msg=key)
         identical.append(np.array_equal(value, expected))
-    print(f"reference records bit-identical: {all(identical)} (written on {ref['cpu']}, here {_host_cpu()})")
+    checked = "asserted" if bit_for_bit else "not asserted: the kernel was compiled in this process or the CPU differs"
+    print(f"reference records bit-identical: {all(identical)} (written on {ref['cpu']}, here {_host_cpu()}; {checked})")
 
 
 if __name__ == "__main__":
+    from planing_env import _compile
+
     REFERENCE.parent.mkdir(exist_ok=True)
     records = make()
+    if _compile._announced:
+        sys.exit("the kernel was compiled in this process (its rounding can differ from the cached kernel the "
+                 "test reads): run this again, with the cache it just wrote, to write the records")
     np.savez_compressed(REFERENCE, cpu=np.array(_host_cpu()), **records)
     print(f"wrote {REFERENCE} ({', '.join(records)}) on {_host_cpu()}", file=sys.stderr)
