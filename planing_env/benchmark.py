@@ -102,14 +102,15 @@ def goal_table(r: dict) -> list[tuple[str, str, str]]:
         (f"`PlaningHull-v1` steps/s through `gym.make` ({r['env_strips']:.0f} strips, {r['env_substeps']:.0f} "
          "substeps)", thousands(r["PlaningHull-v1_steps_per_s"]), ""),
         ("`PlaningHullRegular-v1` steps/s", thousands(r["PlaningHullRegular-v1_steps_per_s"]), ""),
-        ("`Pendulum-v1` steps/s, same run", thousands(r["pendulum_v1_steps_per_s"]),
+        ("`Pendulum-v1` steps/s, interleaved with the env rows", thousands(r["pendulum_v1_steps_per_s"]),
          f"a `PlaningHull-v1` step ≤ {GOAL_STEP_OVER_PENDULUM:g} × Pendulum: "
          f"{verdict(ratio <= GOAL_STEP_OVER_PENDULUM, f'{ratio:.1f} ×')}"),
     ]
     goal = f"a `PlaningHull-v1` step ≤ {GOAL_STEP_OVER_HALFCHEETAH:g} × HalfCheetah"
     if "halfcheetah_v5_steps_per_s" in r:
         cheetah = r["step_cost_over_halfcheetah"]
-        rows.append(("MuJoCo `HalfCheetah-v5` steps/s, same run", thousands(r["halfcheetah_v5_steps_per_s"]),
+        rows.append(("MuJoCo `HalfCheetah-v5` steps/s, interleaved with the env rows",
+                     thousands(r["halfcheetah_v5_steps_per_s"]),
                      f"{goal}: {verdict(cheetah <= GOAL_STEP_OVER_HALFCHEETAH, f'{cheetah:.2f} ×')}"))
     else:
         rows.append(("MuJoCo `HalfCheetah-v5` steps/s", "not measured (`pip install planing-env[bench]`)", goal))

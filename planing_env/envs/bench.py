@@ -157,13 +157,12 @@ def _vector_modes_n64(n_steps: int, repeats: int) -> dict:
     return rows
 
 
-def halfcheetah_steps_per_second(n_steps: int, repeats: int) -> float | None:
-    """MuJoCo ``HalfCheetah-v5`` steps/s through ``gym.make`` (None without mujoco: the ``bench`` extra)."""
+def _halfcheetah():
+    """MuJoCo ``HalfCheetah-v5`` through ``gym.make`` (None without mujoco: the ``bench`` extra)."""
     try:
-        env = gym.make("HalfCheetah-v5")
+        return gym.make("HalfCheetah-v5")
     except (ImportError, gym.error.DependencyNotInstalled):
         return None
-    return _steps_per_second(env, n_steps, repeats)
 
 
 def env_benchmark(quick: bool = False) -> dict:
@@ -175,22 +174,30 @@ def env_benchmark(quick: bool = False) -> dict:
     n = 300 if quick else 2000
     config = PlaningEnvConfig()
     rows: dict = {"env_strips": config.n_strips, "env_substeps": config.n_substeps, "env_repeats": repeats}
-    pend = gym.make("Pendulum-v1")
-    rows["pendulum_v1_steps_per_s"] = _steps_per_second(pend, n, repeats)
-    for env_id in ("PlaningHull-v1", "PlaningHullRegular-v1"):
-        env = gym.make(env_id)
-        rows[f"{env_id}_steps_per_s"] = _steps_per_second(env, n, repeats)
-    rows["step_cost_over_pendulum"] = rows["pendulum_v1_steps_per_s"] / rows["PlaningHull-v1_steps_per_s"]
-    # The env's kernel alone (the single env's batch of one hull): a floor under the step ratios below,
-    # what they would be if everything of the step outside the compiled kernel cost nothing.
-    rows["PlaningHull-v1_kernel_only_steps_per_s"] = _kernel_hull_steps_per_second(
-        gym.make("PlaningHull-v1"), 1, max(100, n // 4), 4 * repeats)
-    cheetah = halfcheetah_steps_per_second(n, repeats)
+    # The single-env rows are ratios of each other: measured round by round, interleaved, so that the
+    # machine's load (which moves its speed by 2× within a minute here) falls on all of them alike.
+    singles = {"pendulum_v1": gym.make("Pendulum-v1"), "PlaningHull-v1": gym.make("PlaningHull-v1"),
+               "PlaningHullRegular-v1": gym.make("PlaningHullRegular-v1")}
+    cheetah = _halfcheetah()
     if cheetah is not None:
-        rows["halfcheetah_v5_steps_per_s"] = cheetah
-        rows["step_cost_over_halfcheetah"] = cheetah / rows["PlaningHull-v1_steps_per_s"]
-        rows["kernel_only_over_halfcheetah"] = cheetah / rows["PlaningHull-v1_kernel_only_steps_per_s"]
-    rows["kernel_only_over_pendulum"] = rows["pendulum_v1_steps_per_s"] / rows["PlaningHull-v1_kernel_only_steps_per_s"]
+        singles["halfcheetah_v5"] = cheetah
+    # The env's kernel alone (the single env's batch of one hull): a floor under the step ratios, what they
+    # would be if everything of the step outside the compiled kernel cost nothing.
+    kernel_env = gym.make("PlaningHull-v1")
+    best = dict.fromkeys(singles, 0.0)
+    best_kernel = 0.0
+    for _ in range(repeats):
+        for name, env in singles.items():
+            best[name] = max(best[name], _steps_per_second(env, n, 1))
+        best_kernel = max(best_kernel, _kernel_hull_steps_per_second(kernel_env, 1, max(100, n // 4), 4))
+    for name, rate in best.items():
+        rows[f"{name}_steps_per_s"] = rate
+    rows["PlaningHull-v1_kernel_only_steps_per_s"] = best_kernel
+    rows["step_cost_over_pendulum"] = rows["pendulum_v1_steps_per_s"] / rows["PlaningHull-v1_steps_per_s"]
+    rows["kernel_only_over_pendulum"] = rows["pendulum_v1_steps_per_s"] / best_kernel
+    if cheetah is not None:
+        rows["step_cost_over_halfcheetah"] = rows["halfcheetah_v5_steps_per_s"] / rows["PlaningHull-v1_steps_per_s"]
+        rows["kernel_only_over_halfcheetah"] = rows["halfcheetah_v5_steps_per_s"] / best_kernel
     # Native vector env against Gymnasium's SyncVectorEnv of the same env.
     sizes = (1, 16, 64) if quick else (1, 16, 64, 256)
     for size in sizes:
