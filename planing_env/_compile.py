@@ -30,6 +30,16 @@ counts would release a reference it was never given; a build that returns one ra
 touches belong to its caller, alive for the whole call. The entry points that allocate
 (``kernel.advance``, which copies a hull's tables for a thread) keep the counts.
 
+**Compiled in a child process.** A kernel compiled in a process rounds some last bits differently from
+the same kernel loaded from the cache (measured: float64 states ~1e-12 apart from the first step, rewards
+~1e-9 over an episode), because numba links a freshly built callee differently from one it loaded. So a
+process that misses the cache for a package function does not compile it itself: it runs
+``planing-env compile`` in a child process, which fills the cache with every kernel the envs use, and
+then loads them from there, as every later process does. Same seed, same numbers, in any process. A
+function the child does not build (the energy audit, the renderer's pressures) still compiles in place,
+and is then loaded from the cache by later processes; without a writable cache, or with
+``PLANING_ENV_COMPILE_IN_PROCESS=1``, everything compiles in place.
+
 The first compilation of a process prints one line to stderr (``PLANING_ENV_QUIET=1`` silences it).
 Nothing of this runs on a call of an already compiled function: numba consults the cache only when it
 compiles.
@@ -41,6 +51,7 @@ import hashlib
 import os
 import re
 import shutil
+import subprocess
 import sys
 import tempfile
 import warnings
@@ -56,6 +67,8 @@ OPTIONS = {"nogil": True, "error_model": "numpy", "fastmath": FASTMATH}
 PACKAGE_DIR = Path(__file__).resolve().parent
 KEEP = 3  # hash directories kept per cache root: the current one and the two used last before it
 QUIET_ENV = "PLANING_ENV_QUIET"
+IN_PROCESS_ENV = "PLANING_ENV_COMPILE_IN_PROCESS"  # 1: compile in this process, no child
+CHILD_ENV = "PLANING_ENV_COMPILE_CHILD"  # set in the child itself
 COMPILE_MESSAGE = ("planing-env: compiling the physics kernel (first use after install or an edit, ~30 s; "
                    "`planing-env compile` does it ahead)…")
 
@@ -221,6 +234,8 @@ from numba.core import caching as _caching  # noqa: E402
 from numba.core.dispatcher import Dispatcher  # noqa: E402
 
 _announced = False
+_compiled_here = False  # a package function was compiled in this process (not loaded from the cache)
+_child_ran = False
 
 
 @cache
@@ -290,15 +305,53 @@ class _HashDirCacheImpl(_caching.CompileResultCacheImpl):
         self._filename_base = self.get_filename_base(fullname, getattr(sys, "abiflags", ""))
 
 
+def compiled_in_process() -> bool:
+    """Whether this process compiled a function of the package itself (rather than loading it)."""
+    return _compiled_here
+
+
+def _compile_in_child() -> bool:
+    """Fill the cache from a child process (``planing-env compile``), once per process; True if it ran."""
+    global _child_ran
+    if _child_ran or os.environ.get(CHILD_ENV) or os.environ.get(IN_PROCESS_ENV, "").strip() not in ("", "0"):
+        return False
+    _child_ran = True
+    _announce()
+    env = {**os.environ, CHILD_ENV: "1", QUIET_ENV: "1",
+           "PYTHONPATH": os.pathsep.join(p for p in (str(PACKAGE_DIR.parent), os.environ.get("PYTHONPATH")) if p)}
+    try:
+        done = subprocess.run([sys.executable, "-m", f"{PACKAGE_DIR.name}.cli", "compile"], env=env,
+                              capture_output=True, text=True, timeout=3600)
+    except (OSError, subprocess.SubprocessError) as exc:
+        warnings.warn(f"planing-env: the compile process could not run ({exc}); compiling in this process",
+                      stacklevel=2)
+        return False
+    if done.returncode != 0:
+        tail = " | ".join(done.stderr.strip().splitlines()[-3:])
+        warnings.warn(f"planing-env: the compile process failed ({tail}); compiling in this process", stacklevel=2)
+        return False
+    return True
+
+
+def _compiling_here() -> None:
+    global _compiled_here
+    _compiled_here = True
+    _announce()
+
+
 class _HashDirCache(_caching.FunctionCache):
-    """A function's cache in the hash directory; announces the first compilation of the process."""
+    """A function's cache in the hash directory. A package function missing from it is first built by a
+    child process (:func:`_compile_in_child`); the first compilation of the process is announced."""
 
     _impl_class = _HashDirCacheImpl
+    _in_package = False
 
     def load_overload(self, sig, target_context):
         data = super().load_overload(sig, target_context)
+        if data is None and self._in_package and _compile_in_child():
+            data = super().load_overload(sig, target_context)
         if data is None:  # numba compiles now
-            _announce()
+            _compiling_here()
         return data
 
 
@@ -306,7 +359,7 @@ class _NoCache(_caching.NullCache):
     """No disk cache (no writable directory); still announces the first compilation."""
 
     def load_overload(self, sig, target_context):
-        _announce()
+        _compiling_here()
 
 
 def _cached(dispatcher):
@@ -317,6 +370,9 @@ def _cached(dispatcher):
         dispatcher._cache = _HashDirCache(dispatcher.py_func)
     except OSError:
         dispatcher._cache = _NoCache()
+    else:
+        source = Path(dispatcher.py_func.__code__.co_filename).resolve()
+        dispatcher._cache._in_package = PACKAGE_DIR in source.parents
     return dispatcher
 
 

@@ -182,7 +182,7 @@ def _assert_as_reference(value, expected, same_cpu, rtol):
     """Bit for bit where that is defined: on the CPU that wrote the file with the kernel loaded from the
     cache (a kernel compiled in this process rounds a few last bits differently, measured up to 1e-12
     relative, before and after this option alike); else to the reference test's tolerance."""
-    if same_cpu and not _compile._announced:
+    if same_cpu and not _compile.compiled_in_process():
         np.testing.assert_array_equal(value, expected)
     else:
         np.testing.assert_allclose(value, expected, rtol=rtol, atol=1e-9)

@@ -2,12 +2,11 @@
 
 ``tests/data/reference_trajectories.npz`` holds records made by this file's ``make()``: an env rollout, a
 vector-env rollout, a towed regular-wave record, an irregular-sea record and calm-water equilibria. The
-test recomputes them and asserts them bit for bit on the CPU that wrote them when the kernel comes from
-numba's cache, and to 1e-9 (1e-5 for the long irregular record) otherwise: numba compiles for the host,
-so another CPU may vectorise, and round, differently, and a kernel compiled in the test's own process has
-been measured to round some last bits differently from the same kernel loaded from the cache (rewards
-~1e-12 relative). CI starts from an empty cache, so the bit-for-bit check runs where the cache is warm:
-run the suite twice after a change that claims to leave every number where it was.
+test recomputes them in a new process and asserts them bit for bit on the CPU that wrote them when that
+process loaded the kernels from numba's cache (as every process does: a cache miss is filled by a child
+process, see ``planing_env._compile``), and to 1e-8 (1e-5 for the long irregular record) otherwise:
+numba compiles for the host, so another CPU may vectorise, and round, differently, and a kernel compiled
+in the process itself rounds some last bits differently from the same kernel loaded from the cache.
 
 A deliberate change of the physics regenerates the file: ``python tests/test_reference_trajectory.py``
 with a warm cache (it refuses to write records from a kernel compiled in its own process), and says so
@@ -16,6 +15,7 @@ in the commit.
 
 from __future__ import annotations
 
+import os
 import sys
 from pathlib import Path
 
@@ -96,14 +96,41 @@ def make() -> dict:
     return out
 
 
+_MAKE_SCRIPT = """
+import sys
+import numpy as np
+sys.path.insert(0, sys.argv[1])
+from test_reference_trajectory import make
+from planing_env import _compile
+records = make()
+np.savez(sys.argv[2], compiled_in_process=np.array(_compile.compiled_in_process()), **records)
+"""
+
+
+def _make_in_a_new_process(tmp_path) -> tuple[dict, bool]:
+    """make() in a fresh process: it loads the kernels from the cache (filled by a child process on a
+    miss), whatever this test process compiled before; and whether it had to compile any itself."""
+    import subprocess
+
+    out = tmp_path / "records.npz"
+    subprocess.run([sys.executable, "-c", _MAKE_SCRIPT, str(Path(__file__).parent), str(out)], check=True,
+                   timeout=1800)
+    with np.load(out) as f:
+        records = {k: f[k] for k in f.files}
+    return records, bool(records.pop("compiled_in_process"))
+
+
 @pytest.mark.skipif(not REFERENCE.exists(), reason="no reference file: run python tests/test_reference_trajectory.py")
-def test_reference_trajectories_are_reproduced():
+def test_reference_trajectories_are_reproduced(tmp_path):
+    ref = np.load(REFERENCE)
     from planing_env import _compile
 
-    ref = np.load(REFERENCE)
-    now = make()
+    now, compiled = _make_in_a_new_process(tmp_path)
+    if _compile.cache_dir() is not None and os.environ.get(_compile.IN_PROCESS_ENV, "").strip() in ("", "0"):
+        # Everything make() runs is what `planing-env compile` builds: a new process loads it all.
+        assert not compiled, "a new process compiled a kernel itself: the child compile did not cover it"
     assert set(now) == set(ref.files) - {"cpu"}
-    bit_for_bit = str(ref["cpu"]) == _host_cpu() and not _compile._announced
+    bit_for_bit = str(ref["cpu"]) == _host_cpu() and not compiled
     identical = []
     for key, value in now.items():
         expected = ref[key]
@@ -114,7 +141,7 @@ def test_reference_trajectories_are_reproduced():
         rtol = 1e-5 if key.startswith("irregular") else 1e-8
         np.testing.assert_allclose(value, expected, rtol=rtol, atol=1e-9, err_msg=key)
         identical.append(np.array_equal(value, expected))
-    checked = "asserted" if bit_for_bit else "not asserted: the kernel was compiled in this process or the CPU differs"
+    checked = "asserted" if bit_for_bit else "not asserted: the kernel was compiled in that process or the CPU differs"
     print(f"reference records bit-identical: {all(identical)} (written on {ref['cpu']}, here {_host_cpu()}; {checked})")
 
 
@@ -123,7 +150,7 @@ if __name__ == "__main__":
 
     REFERENCE.parent.mkdir(exist_ok=True)
     records = make()
-    if _compile._announced:
+    if _compile.compiled_in_process():
         sys.exit("the kernel was compiled in this process (its rounding can differ from the cached kernel the "
                  "test reads): run this again, with the cache it just wrote, to write the records")
     np.savez_compressed(REFERENCE, cpu=np.array(_host_cpu()), **records)
