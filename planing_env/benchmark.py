@@ -180,9 +180,10 @@ def _best_time(fn, repeats: int, number: int) -> float:
     return best
 
 
-def kernel_step_cost(components: np.ndarray, *, n_hulls: int = 1, control_hz: float = 20.0,
-                     repeats: int = 5, number: int = 400, bottom_pressure: bool = True) -> dict:
-    """Seconds per kernel control step of the 10 m boat at 30 kn, and the breakdown per strip and stage."""
+def kernel_batch(components: np.ndarray, *, n_hulls: int = 1, control_hz: float = 20.0,
+                 bottom_pressure: bool = True) -> tuple:
+    """The benchmark's kernel batch: the 10 m boat at 30 kn, 40 strips, in a sea of ``components``;
+    returns (batch, strip-stages per step)."""
     from .actuators import patrol_10m_actuators
     from .dynamics import default_substep
     from .hull import patrol_10m
@@ -200,10 +201,16 @@ def kernel_step_cost(components: np.ndarray, *, n_hulls: int = 1, control_hz: fl
         batch.states[i] = eq.state
         batch.commands[i] = (0.75, 0.0, 0.0)
         batch.set_waves(i, components)
+    return batch, n_sub * 4 * (n_strips + 1) * n_hulls
+
+
+def kernel_step_cost(components: np.ndarray, *, n_hulls: int = 1, control_hz: float = 20.0,
+                     repeats: int = 5, number: int = 400, bottom_pressure: bool = True) -> dict:
+    """Seconds per kernel control step of the 10 m boat at 30 kn, and the breakdown per strip and stage."""
+    batch, stages = kernel_batch(components, n_hulls=n_hulls, control_hz=control_hz, bottom_pressure=bottom_pressure)
     seconds = _best_time(batch.step, repeats, number)
-    stages = n_sub * 4 * (n_strips + 1) * n_hulls
-    return {"seconds": seconds, "n_substeps": n_sub, "n_strips": n_strips, "ns_per_strip_stage": seconds / stages * 1e9,
-            "status_ok": bool(np.all(batch.status == 0))}
+    return {"seconds": seconds, "n_substeps": batch.n_substeps, "n_strips": batch.nodes.shape[2] - 1,
+            "ns_per_strip_stage": seconds / stages * 1e9, "status_ok": bool(np.all(batch.status == 0))}
 
 
 def model_scale_real_time_factor(seconds: float = 20.0) -> float:
@@ -336,18 +343,25 @@ def run_benchmark(*, quick: bool = False, include_env: bool = True) -> Benchmark
     regular = RegularWave(0.5, 30.0).components()
     irregular = IrregularSea("jonswap", 1.0, 5.0).components(np.random.default_rng(0))
     calm = np.zeros((0, 4))
-    for name, comps in (("calm", calm), ("regular", regular), ("irregular", irregular)):
-        r = kernel_step_cost(comps, repeats=repeats, number=number)
-        res.rows[f"kernel_step_us_{name}"] = r["seconds"] * 1e6
-        res.rows[f"ns_per_strip_stage_{name}"] = r["ns_per_strip_stage"]
-    res.rows["irregular_over_regular"] = res.rows["kernel_step_us_irregular"] / res.rows["kernel_step_us_regular"]
-    # What the bottom-pressure bookkeeping costs: the irregular step with and without it, interleaved so
-    # that the machine's load falls on both alike (goal: at most 10%).
-    with_p, without_p = [], []
-    for _ in range(3):
-        with_p.append(kernel_step_cost(irregular, repeats=repeats, number=number)["seconds"])
-        without_p.append(kernel_step_cost(irregular, repeats=repeats, number=number, bottom_pressure=False)["seconds"])
-    res.rows["bottom_pressure_cost_percent"] = 100.0 * (min(with_p) / min(without_p) - 1.0)
+    # The kernel rows are ratios of each other: the seas, and the irregular step with and without the
+    # bottom-pressure bookkeeping (goal: at most 10%), measured round by round, interleaved, so that the
+    # machine's load (which moves its speed by 2× within a minute here) falls on all of them alike.
+    cases = {"calm": kernel_batch(calm), "regular": kernel_batch(regular), "irregular": kernel_batch(irregular),
+             "irregular_without_pressure": kernel_batch(irregular, bottom_pressure=False)}
+    best = dict.fromkeys(cases, math.inf)
+    for _ in range(repeats):
+        for name, (batch, _) in cases.items():
+            best[name] = min(best[name], _best_time(batch.step, 1, number))
+    for name in ("calm", "regular", "irregular"):
+        res.rows[f"kernel_step_us_{name}"] = best[name] * 1e6
+        res.rows[f"ns_per_strip_stage_{name}"] = best[name] / cases[name][1] * 1e9
+    res.rows["irregular_over_regular"] = best["irregular"] / best["regular"]
+    res.rows["bottom_pressure_cost_percent"] = 100.0 * (best["irregular"] / best["irregular_without_pressure"] - 1.0)
+    failed = [name for name, (b, _) in cases.items() if not np.all(b.status == 0)]
+    if failed:  # a stopped hull's steps cost nothing: those rows would flatter the kernel
+        res.notes.append(f"kernel rows: the hull stopped (status) during {', '.join(failed)}")
+    batch = cases["irregular"][0]
+    r = {"n_substeps": batch.n_substeps, "n_strips": batch.nodes.shape[2] - 1}
     res.rows["substeps_per_control_step"] = r["n_substeps"]
     res.rows["kernel_strips"] = r["n_strips"]
     res.rows["irregular_components"] = len(irregular)
