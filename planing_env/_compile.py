@@ -262,8 +262,10 @@ class _HashDirLocator(_caching._CacheLocator):
         self._lineno = py_func.__code__.co_firstlineno
         try:
             sub = Path(py_file).resolve().parent.relative_to(PACKAGE_DIR)
+            self.in_package = True
         except ValueError:  # a function outside the package (a test, a user's module)
             sub = Path(self.get_suitable_cache_subpath(py_file))
+            self.in_package = False
         self._cache_path = str(directory / sub)
 
     def get_cache_path(self) -> str:
@@ -344,11 +346,10 @@ class _HashDirCache(_caching.FunctionCache):
     child process (:func:`_compile_in_child`); the first compilation of the process is announced."""
 
     _impl_class = _HashDirCacheImpl
-    _in_package = False
 
     def load_overload(self, sig, target_context):
         data = super().load_overload(sig, target_context)
-        if data is None and self._in_package and _compile_in_child():
+        if data is None and self._impl.locator.in_package and _compile_in_child():
             data = super().load_overload(sig, target_context)
         if data is None:  # numba compiles now
             _compiling_here()
@@ -370,9 +371,6 @@ def _cached(dispatcher):
         dispatcher._cache = _HashDirCache(dispatcher.py_func)
     except OSError:
         dispatcher._cache = _NoCache()
-    else:
-        source = Path(dispatcher.py_func.__code__.co_filename).resolve()
-        dispatcher._cache._in_package = PACKAGE_DIR in source.parents
     return dispatcher
 
 

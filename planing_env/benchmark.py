@@ -204,15 +204,6 @@ def kernel_batch(components: np.ndarray, *, n_hulls: int = 1, control_hz: float 
     return batch, n_sub * 4 * (n_strips + 1) * n_hulls
 
 
-def kernel_step_cost(components: np.ndarray, *, n_hulls: int = 1, control_hz: float = 20.0,
-                     repeats: int = 5, number: int = 400, bottom_pressure: bool = True) -> dict:
-    """Seconds per kernel control step of the 10 m boat at 30 kn, and the breakdown per strip and stage."""
-    batch, stages = kernel_batch(components, n_hulls=n_hulls, control_hz=control_hz, bottom_pressure=bottom_pressure)
-    seconds = _best_time(batch.step, repeats, number)
-    return {"seconds": seconds, "n_substeps": batch.n_substeps, "n_strips": batch.nodes.shape[2] - 1,
-            "ns_per_strip_stage": seconds / stages * 1e9, "status_ok": bool(np.all(batch.status == 0))}
-
-
 def model_scale_real_time_factor(seconds: float = 20.0) -> float:
     """Simulated seconds per wall-clock second: Fridsma 20° model, V/√L = 4, regular waves λ/L = 2."""
     from .dynamics import default_substep
@@ -277,6 +268,25 @@ def discretisation_convergence(cases=(30, 20, 15), *, seas=CONVERGENCE_SEAS, dur
     return rows
 
 
+class _TimedCalls:
+    """Replaces ``owner.name`` by a wrapper that adds up the calls and the seconds spent in them."""
+
+    def __init__(self, owner, name: str):
+        self.seconds = 0.0
+        self.calls = 0
+        inner = getattr(owner, name)
+
+        def timed(*args, **kwargs):
+            t0 = time.perf_counter()
+            try:
+                return inner(*args, **kwargs)
+            finally:
+                self.seconds += time.perf_counter() - t0
+                self.calls += 1
+
+        setattr(owner, name, timed)
+
+
 def ppo_env_share(rollouts: int = 2) -> dict:
     """Wall time of a short SB3 PPO run with the shipped hyperparameters (``agents/hyperparams/ppo.yml``:
     its n_envs, n_steps, batch size, epochs, network and VecNormalize; PyTorch on one thread, as
@@ -291,29 +301,10 @@ def ppo_env_share(rollouts: int = 2) -> dict:
     setup = split_hyperparams(load_hyperparams("ppo", "PlaningHull-v1"))
     n_envs, hp = setup.n_envs, setup.model_kwargs
     venv = PlaningHullSB3VecEnv(num_envs=n_envs)
-    inner = venv.step_wait
-    spent = [0.0]
-
-    def timed_step_wait():
-        t0 = time.perf_counter()
-        out = inner()
-        spent[0] += time.perf_counter() - t0
-        return out
-
-    venv.step_wait = timed_step_wait
+    in_env = _TimedCalls(venv, "step_wait")
     # The kernel's part of it (a fleet of 16 or more hulls calls Batch.step; a smaller one steps in one
     # fused call, which this cannot split): the floor of the env share if the env's Python cost nothing.
-    batch = venv.fleet.batch
-    kernel_step = batch.step
-    in_kernel = [0.0, 0]
-
-    def timed_kernel_step():
-        t0 = time.perf_counter()
-        kernel_step()
-        in_kernel[0] += time.perf_counter() - t0
-        in_kernel[1] += 1
-
-    batch.step = timed_kernel_step
+    in_kernel = _TimedCalls(venv.fleet.batch, "step")
     normalize = setup.normalize
     wrapped = venv if normalize is False else VecNormalize(venv, gamma=hp.get("gamma", 0.99), **normalize)
     threads = torch.get_num_threads()
@@ -325,12 +316,13 @@ def ppo_env_share(rollouts: int = 2) -> dict:
         wall = time.perf_counter() - t0
     finally:
         torch.set_num_threads(threads)
-    out = {"ppo_wall_s": wall, "ppo_env_s": spent[0], "ppo_env_share": spent[0] / wall, "ppo_n_envs": n_envs}
-    if in_kernel[1]:
-        out["ppo_kernel_s"] = in_kernel[0]
-        out["ppo_kernel_share"] = in_kernel[0] / wall
+    env_s = in_env.seconds
+    out = {"ppo_wall_s": wall, "ppo_env_s": env_s, "ppo_env_share": env_s / wall, "ppo_n_envs": n_envs}
+    if in_kernel.calls:
+        out["ppo_kernel_s"] = in_kernel.seconds
+        out["ppo_kernel_share"] = in_kernel.seconds / wall
         # With an env that cost only its kernel, the run would be shorter by the rest of the env's time.
-        out["ppo_env_share_kernel_only"] = in_kernel[0] / (wall - spent[0] + in_kernel[0])
+        out["ppo_env_share_kernel_only"] = in_kernel.seconds / (wall - env_s + in_kernel.seconds)
     return out
 
 
@@ -361,9 +353,8 @@ def run_benchmark(*, quick: bool = False, include_env: bool = True) -> Benchmark
     if failed:  # a stopped hull's steps cost nothing: those rows would flatter the kernel
         res.notes.append(f"kernel rows: the hull stopped (status) during {', '.join(failed)}")
     batch = cases["irregular"][0]
-    r = {"n_substeps": batch.n_substeps, "n_strips": batch.nodes.shape[2] - 1}
-    res.rows["substeps_per_control_step"] = r["n_substeps"]
-    res.rows["kernel_strips"] = r["n_strips"]
+    res.rows["substeps_per_control_step"] = batch.n_substeps
+    res.rows["kernel_strips"] = batch.nodes.shape[2] - 1
     res.rows["irregular_components"] = len(irregular)
     res.rows["repeats"] = repeats
     res.rows["real_time_factor_model_scale"] = model_scale_real_time_factor(5.0 if quick else 20.0)

@@ -91,20 +91,11 @@ class EquilibriumError(RuntimeError):
     """No steady running condition was found (the hull porpoises, or the speed is out of range)."""
 
 
+# Every equilibrium reports its CG rise from this rest (an env's reset solves several): solved once per
+# hull and strip count (a Hull is frozen and hashable; the result is a tuple of floats).
+@lru_cache(maxsize=64)
 def hydrostatic_rest(hull: Hull, n_strips: int = 40) -> tuple[float, float]:
     """CG depth (m) and trim (rad) of the hull floating at rest: full buoyancy, a_B = 1."""
-    try:
-        return _hydrostatic_rest(hull, n_strips)
-    except TypeError as exc:  # an unhashable argument: solve without the memo
-        if "unhashable" not in str(exc):
-            raise
-        return _hydrostatic_rest.__wrapped__(hull, n_strips)
-
-
-# Every equilibrium reports its CG rise from this rest (an env's reset solves several): solved once per
-# hull and strip count. The arguments are frozen, the result a tuple of floats.
-@lru_cache(maxsize=64)
-def _hydrostatic_rest(hull: Hull, n_strips: int) -> tuple[float, float]:
     from scipy.optimize import root
 
     packed = pack(hull, Coefficients(buoyancy_force_factor=1.0, buoyancy_moment_factor=1.0), n_strips=n_strips,

@@ -37,7 +37,6 @@ from .hydrodynamics import (
     I_WETTED_KEEL,
     KIN_PRESSURE,
     KIN_UW,
-    KIN_UW_RATE,
     N_KIN,
     NODE_KEEL_ZETA,
     NODE_XI,
@@ -255,16 +254,13 @@ def advance_hull(y, command, t0, params, nodes, comps, n_comps, dt, n_sub, sampl
         grid_follow(comps, n_comps, nodes, params[P_LENGTH], y[S_X], y[S_U], t0, h, ws)
         grid_fields(ws, phasor, coef, table, n_comps, horizontal, scratch, field_a)
     n_points = int(ws[W_POINTS]) if gridded else 0
-    if gridded and not horizontal:
-        # The grid then carries no u_w rows and the stages leave them alone; they are read × 0.0, so keep
-        # them zero, not what an earlier sea of this workspace left (a non-finite value would poison a step).
-        for r in range(KIN_UW, KIN_UW_RATE + 1):
-            for j in range(m):
-                kin[r, j] = 0.0
-    if n_comps == 0:
-        for r in range(N_FIELD_ROWS):
-            for j in range(m):
-                kin[r, j] = 0.0
+    # The rows of the node kinematics no stage writes this call are zero, not what an earlier sea of this
+    # workspace left: all of them in calm water, u_w and u̇_w in a gridded sea without the horizontal
+    # velocity (read × 0.0 there, but a non-finite value left in them would poison the step).
+    unwritten = 0 if n_comps == 0 else (KIN_UW if gridded and not horizontal else N_FIELD_ROWS)
+    for r in range(unwritten, N_FIELD_ROWS):
+        for j in range(m):
+            kin[r, j] = 0.0
     gains = work[o : o + N_ACTUATORS]
     for k in range(N_ACTUATORS):
         gains[k] = lag_gain(params[P_ACT + k * N_ACT_FIELDS + AF_TAU], h)

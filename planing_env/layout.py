@@ -360,7 +360,7 @@ def pack(
         raise ValueError(f"actuators must be an Actuators, got {type(actuators).__name__}")
     if towed_speed_mps is not None and not (math.isfinite(towed_speed_mps) and 0.0 < towed_speed_mps <= 100.0):
         raise ValueError(f"towed_speed_mps = {towed_speed_mps!r} is outside the valid range (0, 100] m/s")
-    nodes = _node_table(hull, coefficients, n_strips)
+    nodes = _shared_node_table(hull, coefficients, n_strips).copy()
     p = np.zeros(N_PARAMS)
     p[P_MASS] = hull.mass_kg
     p[P_INERTIA] = hull.pitch_inertia_kg_m2
@@ -405,21 +405,13 @@ def pack(
 
 
 # An env's reset packs its hull several times (each towed equilibrium of the throttle search): the node
-# table, a function of the frozen hull, coefficients and strip count only, is built once and copied out.
+# table, a function of the frozen (hashable) hull, coefficients and strip count only, is built once,
+# read-only; pack copies it out.
 @lru_cache(maxsize=64)
-def _node_table_memo(hull: Hull, coefficients: Coefficients, n_strips: int) -> np.ndarray:
+def _shared_node_table(hull: Hull, coefficients: Coefficients, n_strips: int) -> np.ndarray:
     nodes = np.ascontiguousarray(node_table(hull, coefficients, n_strips))
     nodes.flags.writeable = False
     return nodes
-
-
-def _node_table(hull: Hull, coefficients: Coefficients, n_strips: int) -> np.ndarray:
-    try:
-        return _node_table_memo(hull, coefficients, n_strips).copy()
-    except TypeError as exc:  # an unhashable argument: build it without the memo
-        if "unhashable" not in str(exc):
-            raise
-        return np.ascontiguousarray(node_table(hull, coefficients, n_strips))
 
 
 def write_added_resistance(params: np.ndarray, table: AddedResistanceTable | None) -> None:

@@ -236,6 +236,8 @@ def test_invalid_kernel_arguments_raise(model):
 def test_a_gridded_step_ignores_what_an_earlier_sea_left_in_the_unused_horizontal_rows():
     """Without the horizontal orbital velocity the grid writes no u_w rows of the node kinematics; the
     kernel keeps them zero each control step, so a non-finite value left there changes nothing."""
+    from planing_env.hydrodynamics import KIN_UW, KIN_UW_RATE
+
     hull = patrol_10m()
     act = patrol_10m_actuators()
     eq = dyn.calm_water_equilibrium(hull, 15.4, actuators=act, throttle=0.75)
@@ -250,7 +252,7 @@ def test_a_gridded_step_ignores_what_an_earlier_sea_left_in_the_unused_horizonta
         batch.set_waves(0, comps)
         m = packed.nodes.shape[1]
         if poison:  # the kinematics are the workspace's first N_KIN × m floats, row by row
-            batch.work[0, dyn.KIN_UW * m:(dyn.KIN_UW_RATE + 1) * m] = np.nan
+            batch.work[0, KIN_UW * m:(KIN_UW_RATE + 1) * m] = np.nan
         rec = []
         for _ in range(10):
             batch.step()

@@ -6,6 +6,7 @@ import gc
 import math
 import resource
 import time
+from functools import partial
 
 import gymnasium as gym
 import numpy as np
@@ -61,13 +62,24 @@ def _kernel_hull_steps_per_second(env, n_envs: int, n_steps: int, repeats: int) 
     best = 0.0
     for _ in range(repeats):
         env.reset(seed=0)
-        env.step(_vector_actions(n_envs) if n_envs > 1 else _vector_actions(1)[0])
+        env.step(_vector_actions(n_envs).reshape(env.action_space.shape))
         t0 = time.perf_counter()
         for _ in range(n_steps):
             batch.step()
         seconds = time.perf_counter() - t0
         if np.all(batch.status == 0):
             best = max(best, n_steps * n_envs / seconds)
+    return best
+
+
+def _interleaved_best(measures: dict, rounds: int) -> dict:
+    """The best (largest) value of each zero-argument measure over ``rounds`` rounds, the measures taken
+    in turn within each round: the machine's load (which moves its speed by 2× within a minute here)
+    then falls on all of them alike, and their ratios hold."""
+    best = dict.fromkeys(measures, 0.0)
+    for _ in range(rounds):
+        for name, measure in measures.items():
+            best[name] = max(best[name], measure())
     return best
 
 
@@ -131,20 +143,18 @@ def first_use_seconds() -> dict:
 
 def _vector_modes_n64(n_steps: int, repeats: int) -> dict:
     """Native N = 64 with the kernel serial, threaded and on the measured choice (the default), and
-    Gymnasium's SyncVectorEnv of the same env, interleaved repeat by repeat so that the machine's load
-    (which moves by 2× within a minute here) falls on all four alike."""
+    Gymnasium's SyncVectorEnv of the same env, and the native env's kernel alone, interleaved repeat by
+    repeat (:func:`_interleaved_best`)."""
     rows: dict = {}
     envs = {mode: gym.make_vec("PlaningHull-v1", num_envs=64, parallel_kernel=flag)
             for mode, flag in (("serial", False), ("threaded", True), ("measured", None))}
     envs["sync"] = gym.make_vec("PlaningHull-v1", num_envs=64, vectorization_mode="sync")
     # The same native env's kernel alone: what native / sync would be if the env's Python cost nothing.
     envs["kernel"] = gym.make_vec("PlaningHull-v1", num_envs=64)
-    best = dict.fromkeys(envs, 0.0)
-    for _ in range(repeats):
-        for mode, venv in envs.items():
-            steps = max(20, n_steps // 4) if mode == "sync" else n_steps
-            rate = (_kernel_hull_steps_per_second if mode == "kernel" else _vector_hull_steps_per_second)
-            best[mode] = max(best[mode], rate(venv, 64, steps, 1))
+    measures = {mode: partial(_vector_hull_steps_per_second, venv, 64, n_steps, 1) for mode, venv in envs.items()}
+    measures["sync"] = partial(_vector_hull_steps_per_second, envs["sync"], 64, max(20, n_steps // 4), 1)
+    measures["kernel"] = partial(_kernel_hull_steps_per_second, envs["kernel"], 64, n_steps, 1)
+    best = _interleaved_best(measures, repeats)
     rows["sync_vector_N64_hull_steps_per_s"] = best.pop("sync")
     rows["vector_N64_kernel_only_hull_steps_per_s"] = best.pop("kernel")
     rows["native_over_sync_N64_kernel_only"] = (rows["vector_N64_kernel_only_hull_steps_per_s"]
@@ -174,8 +184,7 @@ def env_benchmark(quick: bool = False) -> dict:
     n = 300 if quick else 2000
     config = PlaningEnvConfig()
     rows: dict = {"env_strips": config.n_strips, "env_substeps": config.n_substeps, "env_repeats": repeats}
-    # The single-env rows are ratios of each other: measured round by round, interleaved, so that the
-    # machine's load (which moves its speed by 2× within a minute here) falls on all of them alike.
+    # The single-env rows are ratios of each other: measured round by round, interleaved.
     singles = {"pendulum_v1": gym.make("Pendulum-v1"), "PlaningHull-v1": gym.make("PlaningHull-v1"),
                "PlaningHullRegular-v1": gym.make("PlaningHullRegular-v1")}
     cheetah = _halfcheetah()
@@ -183,16 +192,11 @@ def env_benchmark(quick: bool = False) -> dict:
         singles["halfcheetah_v5"] = cheetah
     # The env's kernel alone (the single env's batch of one hull): a floor under the step ratios, what they
     # would be if everything of the step outside the compiled kernel cost nothing.
-    kernel_env = gym.make("PlaningHull-v1")
-    best = dict.fromkeys(singles, 0.0)
-    best_kernel = 0.0
-    for _ in range(repeats):
-        for name, env in singles.items():
-            best[name] = max(best[name], _steps_per_second(env, n, 1))
-        best_kernel = max(best_kernel, _kernel_hull_steps_per_second(kernel_env, 1, max(100, n // 4), 4))
-    for name, rate in best.items():
-        rows[f"{name}_steps_per_s"] = rate
-    rows["PlaningHull-v1_kernel_only_steps_per_s"] = best_kernel
+    measures = {f"{name}_steps_per_s": partial(_steps_per_second, env, n, 1) for name, env in singles.items()}
+    measures["PlaningHull-v1_kernel_only_steps_per_s"] = partial(
+        _kernel_hull_steps_per_second, gym.make("PlaningHull-v1"), 1, max(100, n // 4), 4)
+    rows.update(_interleaved_best(measures, repeats))
+    best_kernel = rows["PlaningHull-v1_kernel_only_steps_per_s"]
     rows["step_cost_over_pendulum"] = rows["pendulum_v1_steps_per_s"] / rows["PlaningHull-v1_steps_per_s"]
     rows["kernel_only_over_pendulum"] = rows["pendulum_v1_steps_per_s"] / best_kernel
     if cheetah is not None:
