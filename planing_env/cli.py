@@ -13,12 +13,15 @@ import math
 import sys
 import time
 
-from . import speed_loss, validity
+from . import ENV_IDS, speed_loss, validity
 from ._version import __version__
 from .added_resistance import MODELS
-from .models import add_model_argument, model_version
+from .models import LATEST_MODEL, add_model_argument, model_version
 from .spectra import SPECTRUM_NAMES
 from .units import HOUR_S, NAUTICAL_MILE_M
+
+IRREGULAR_ENV_IDS = tuple(e for e in ENV_IDS if e.startswith("PlaningHull-"))
+BENCHMARK_ENV_ID = f"PlaningHull-{LATEST_MODEL}"  # = agents.evaluate.BENCHMARK_ENV_ID (a test holds them equal)
 
 
 class CliError(Exception):
@@ -357,7 +360,7 @@ def cmd_evaluate(args):
     spec = _policy_spec(args.controller)
     # A classical controller or a shipped model is named as given; a model file by its stem.
     name = None if spec.endswith(".zip") and not args.controller.startswith("zoo:") else args.controller
-    report = evaluate(spec, args.grid, seed_offset=args.seed_offset, name=name)
+    report = evaluate(spec, args.grid, seed_offset=args.seed_offset, name=name, env_id=args.env)
     reports = [report]
     if args.speed_matched:
         reports += speed_matched_baselines(report, args.grid, seed_offset=args.seed_offset)
@@ -407,9 +410,11 @@ def cmd_train(args):
     if args.evaluate == "none":
         return
     print(f"evaluating {args.algo} and the classical controllers on grid {args.evaluate!r}…", flush=True)
-    reports = [evaluate(str(model), args.evaluate, name=args.algo)]
+    # The grid is irregular: a run trained on PlaningHullRegular-vN is evaluated on PlaningHull-vN.
+    env_id = args.env.replace("PlaningHullRegular-", "PlaningHull-")
+    reports = [evaluate(str(model), args.evaluate, name=args.algo, env_id=env_id)]
     for name in ("fixed", "pi", "damping", "seamanship"):
-        reports.append(evaluate(name, args.evaluate, name=name))
+        reports.append(evaluate(name, args.evaluate, name=name, env_id=env_id))
     reports += speed_matched_baselines(reports[0], args.evaluate)
     for r in reports:
         r.write(out / "evaluation")
@@ -430,7 +435,7 @@ def cmd_curve(args):
         if not (Path(d) / "train_info.json").is_file():
             raise CliError(f"{d!r} is not a finished training run (no train_info.json)")
     baselines = tuple(b for b in args.baselines.split(",") if b)
-    result = learning_curves(args.runs, baselines=baselines, plot=args.plot)
+    result = learning_curves(args.runs, baselines=baselines, plot=args.plot, env_id=args.env)
     _emit(args, result, learning_curves_text(result), "curve")
 
 
@@ -541,6 +546,8 @@ def build_parser() -> argparse.ArgumentParser:
                         "zoo:ppo|zoo:sac (shipped models), or PATH.zip (SB3)")
     p.add_argument("--grid", choices=("smoke", "standard"), default="smoke")
     p.add_argument("--seed-offset", type=int, default=0, help="shift every evaluation seed by K")
+    p.add_argument("--env", choices=IRREGULAR_ENV_IDS, default=BENCHMARK_ENV_ID,
+                   help=f"the model the grid runs on (default {BENCHMARK_ENV_ID}; older ids reproduce older tables)")
     p.add_argument("--speed-matched", action="store_true",
                    help="also evaluate pi and damping holding this controller's mean speed (as `train` does)")
     p.add_argument("--out", default=None, help="folder for JSON, CSV, Markdown and a plot")
@@ -573,6 +580,8 @@ def build_parser() -> argparse.ArgumentParser:
                                      "fixed grid")
     p.add_argument("runs", nargs="+", help="training run folders (planing-env train --out)")
     p.add_argument("--baselines", default="damping,mpc-oracle", help="controllers drawn as lines (comma-separated)")
+    p.add_argument("--env", choices=IRREGULAR_ENV_IDS, default=BENCHMARK_ENV_ID,
+                   help=f"the model the curve grid runs on (default {BENCHMARK_ENV_ID})")
     p.add_argument("--plot", default=None, metavar="PNG", help="write the plot here")
     p.add_argument("--json", action="store_true")
     _add_results_argument(p, "learning_curves.json")

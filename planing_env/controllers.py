@@ -62,15 +62,15 @@ class Policy(Protocol):
     def __call__(self, obs) -> np.ndarray: ...
 
 
-# Result of `python -m planing_env.agents.tuning` (2026-12-13; the search space and its scores are in
-# planing_env/agents/tuning.py and the README): mean returns over the tuning runs 1604.5 (fixed),
-# 1566.3 (pi), 1654.0 (damping), 1585.1 (seamanship).
+# Result of `python -m planing_env.agents.tuning` (2026-12-21 on the PlaningHull-v2 model; the search space
+# is in planing_env/agents/tuning.py): mean returns over the tuning runs 1606.1 (fixed), 1313.1 (pi),
+# 1657.8 (damping), 1371.0 (seamanship).
 TUNED_GAINS: dict[str, dict] = {
-    "fixed": {"throttle": 0.55, "tab_rad": math.radians(4.0)},
+    "fixed": {"throttle": 0.85, "tab_rad": math.radians(6.0)},
     "pi": {"target_speed_mps": 22 * KNOT, "kp_per_mps": 0.32, "ki_per_m": 0.04},
     "damping": {"target_speed_mps": 30 * KNOT, "tab_base_rad": math.radians(2.0), "k_pitch_rate": 1.0,
                 "k_pitch": 1.0},
-    "seamanship": {"target_speed_mps": 26 * KNOT, "threshold_g": 3.0, "ease_kn_per_g": 0.5, "min_speed_kn": 18.0},
+    "seamanship": {"target_speed_mps": 26 * KNOT, "threshold_g": 3.0, "ease_kn_per_g": 2.0, "min_speed_kn": 18.0},
 }
 """The default gains of :func:`make_controller`, by controller name."""
 

@@ -7,7 +7,15 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from planing_env.agents.evaluate import EVAL_SEED_BASE, GRIDS, Grid, evaluate, load_model, vecnormalize_path
+from planing_env.agents.evaluate import (
+    EVAL_SEED_BASE,
+    GRIDS,
+    Grid,
+    evaluate,
+    load_model,
+    speed_matched_baselines,
+    vecnormalize_path,
+)
 from planing_env.agents.train import ALGOS, load_hyperparams, train
 from planing_env.cli import main
 from planing_env.controllers import CONTROLLERS, make_controller
@@ -18,9 +26,10 @@ TINY = Grid("tiny", 1, (0.5,), (6.0,), (EVAL_SEED_BASE,), 3.0)
 
 
 @pytest.mark.parametrize("algo", ALGOS)
-@pytest.mark.parametrize("env_id", ["PlaningHull-v1", "PlaningHullRegular-v1"])
+@pytest.mark.parametrize("env_id", ["PlaningHull-v2", "PlaningHullRegular-v2", "PlaningHull-v1",
+                                    "PlaningHullRegular-v1"])
 def test_hyperparameter_files_load(algo, env_id):
-    if algo == "tqc" and env_id != "PlaningHull-v1":
+    if algo == "tqc" and "Regular" in env_id:
         pytest.skip("tqc.yml carries the irregular-sea id only")
     hp = load_hyperparams(algo, env_id)
     assert hp["n_timesteps"] > 0 and hp["policy"] == "MlpPolicy"
@@ -127,7 +136,7 @@ def test_training_prints_progress_lines_off_a_terminal_and_announces_evaluations
     train("ppo", total_timesteps=1200, n_envs=2, seed=2, out_dir=tmp_path, eval_freq=300, n_eval_episodes=1,
           tensorboard=False, progress_every_s=0.0, config_changes={"episode_s": 5.0})
     out = capsys.readouterr().out
-    lines = [line for line in out.splitlines() if line.startswith("[ppo PlaningHull-v1]")]
+    lines = [line for line in out.splitlines() if line.startswith("[ppo PlaningHull-v2]")]
     assert lines[0].endswith("training for 1,200 steps")
     assert any("steps/s" in line and "ETA" in line for line in lines)
     assert lines[-1].endswith("done")
@@ -221,3 +230,20 @@ def test_learning_curves_evaluate_every_checkpoint_on_one_grid(tmp_path, capsys)
     assert "| damping |" in learning_curves_text(result)
     with pytest.raises(ValueError, match="not a finished training run"):
         run_checkpoints(tmp_path)
+
+
+def test_the_benchmark_runs_on_the_newest_model_and_records_it():
+    # The grid's model is the newest id's unless told otherwise, and every report says which it ran on:
+    # at fixed throttle the -v2 boat (added resistance in waves) is slower than the -v1 boat on the same sea.
+    from planing_env.agents.evaluate import BENCHMARK_ENV_ID
+    from planing_env.cli import BENCHMARK_ENV_ID as CLI_DEFAULT
+    from planing_env.envs.config import LATEST_VERSION
+
+    assert BENCHMARK_ENV_ID == CLI_DEFAULT == f"PlaningHull-v{LATEST_VERSION}"
+    grid = Grid("tiny-rough", 1, (1.5,), (5.5,), (EVAL_SEED_BASE,), 20.0)
+    new, old = evaluate("fixed", grid), evaluate("fixed", grid, env_id="PlaningHull-v1")
+    assert (new.env_id, old.env_id) == (BENCHMARK_ENV_ID, "PlaningHull-v1")
+    assert new.as_dict()["env_id"] == BENCHMARK_ENV_ID and "PlaningHull-v2" in new.markdown()
+    assert new.overall["mean_speed_mps"] < old.overall["mean_speed_mps"] - 0.05
+    matched = speed_matched_baselines(old, grid, names=("damping",))
+    assert matched[0].env_id == "PlaningHull-v1"

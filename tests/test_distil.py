@@ -72,6 +72,21 @@ def test_a_smoke_distillation_learns_loads_evaluates_and_resumes(tmp_path, capsy
     with pytest.raises(ValueError, match="resume"):
         D.distil(out, D.DistilSettings(rounds=1, **SMOKE))
 
+    # A student from given labels alone (rounds 0: no planner call), e.g. a shipped dataset: the labels
+    # are copied as they are, the fit is recorded and the student is the one a round's fit gives.
+    fitted = D.distil(tmp_path / "from_labels", D.DistilSettings(rounds=0, **SMOKE), dataset=out / D.DATASET)
+    copied = dict(np.load(tmp_path / "from_labels" / D.DATASET))
+    assert np.array_equal(copied["obs"], new["obs"]) and int(copied["episodes"]) == 9
+    record = json.loads((tmp_path / "from_labels" / "train_info.json").read_text())["distillation"]
+    assert [r["round"] for r in record["rounds"]] == ["fit"] and record["labels"] == len(new["obs"])
+    assert sum(record["rounds"][0]["held_out_mse"]) < sum(record["rounds"][0]["held_out_mse_before"])
+    assert type(load_model(fitted)).__name__ == "PPO"
+    with pytest.raises(ValueError, match="dataset"):
+        D.distil(tmp_path / "nothing", D.DistilSettings(rounds=0, **SMOKE))
+    with pytest.raises(ValueError, match="observations"):  # labels of another observation set
+        D.distil(tmp_path / "other", D.DistilSettings(rounds=0, observations="instrumented", **SMOKE),
+                 dataset=out / D.DATASET)
+
 
 def test_ctrl_c_keeps_the_dataset_and_the_student(tmp_path, monkeypatch):
     real = D.rollout
@@ -126,7 +141,7 @@ def test_only_training_side_seeds_and_valid_settings(tmp_path, capsys):
     assert "seed" in capsys.readouterr().err
     with pytest.raises(ValueError, match="observations"):
         D.DistilSettings(observations="oracle")
-    for bad in (dict(beta=(1.5,)), dict(residual_scale=0.0), dict(rounds=0), dict(temperature=-1.0)):
+    for bad in (dict(beta=(1.5,)), dict(residual_scale=0.0), dict(rounds=-1), dict(temperature=-1.0)):
         with pytest.raises(ValueError):
             D.DistilSettings(**bad)
 

@@ -13,8 +13,12 @@ from planing_env.envs.core import Fleet
 OPTIONS = {"hs_m": 1.0, "tp_s": 5.0, "initial_speed_mps": 30 * KNOT}
 
 
-def test_copy_rows_lists_every_per_hull_array_and_copies_bit_identically():
-    cfg = config_for_version(1, episode_s=30.0, history_s=0.5)
+@pytest.mark.parametrize("noise", [{}, {"imu_noise_g": 0.05, "rate_noise_rad_s": 0.01}],
+                         ids=["exact sensors", "noisy sensors"])
+def test_copy_rows_lists_every_per_hull_array_and_copies_bit_identically(noise):
+    # With noisy sensors the copies' generators must draw what the real boat's draws (copy_rows copies
+    # the generator's state into each row's own generator).
+    cfg = config_for_version(1, episode_s=30.0, history_s=0.5, **noise)
     env = PlaningHullEnv(config=cfg)
     env.reset(seed=11, options=OPTIONS)
     rng = np.random.default_rng(0)
@@ -39,6 +43,8 @@ def test_copy_rows_lists_every_per_hull_array_and_copies_bit_identically():
             assert planner.reward[j] == reward
             assert np.array_equal(planner.acc[j], real.acc[0])
         assert not (te or tr)
+    generators = {id(g) for g in planner.rngs} | {id(real.rngs[0])}
+    assert len(generators) == n + 1  # each row draws from a generator of its own
     with pytest.raises(ValueError, match="cannot copy"):
         Fleet(cfg.with_changes(n_strips=20), 2).copy_rows(real, 0)
 

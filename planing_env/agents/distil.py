@@ -45,7 +45,9 @@ from pathlib import Path
 import numpy as np
 
 from ..envs import PlaningEnvConfig, PlaningHullEnv
-from .evaluate import EVAL_SEED_BASE, vecnormalize_path
+from ..envs.config import config_for_id
+from .evaluate import BENCHMARK_ENV_ID, EVAL_SEED_BASE, vecnormalize_path
+from .imitation import FIELDS, Dataset, Normaliser, fit, make_student, student_residual, targets
 
 OBSERVATION_SETS = {
     "standard": {"history_s": 1.0},
@@ -55,9 +57,9 @@ OBSERVATION_SETS = {
 """Observation options of each track (standard and instrumented: those of the shipped ``zoo:ppo`` /
 ``zoo:ppo_preview``; privileged: the sea on the path every 0.5 s over the planner's default 3 s horizon)."""
 
+ENV_ID = BENCHMARK_ENV_ID  # students learn on the model they are benchmarked on (the newest)
 ALGO = "ppo"  # the saved model's class and file stem (curve and the zoo find it as a PPO run)
 DATASET = "dataset.npz"
-DATASET_FORMAT = 1
 
 
 @dataclass
@@ -87,7 +89,7 @@ class DistilSettings:
 
         if self.observations not in OBSERVATION_SETS:
             raise ValueError(f"observations = {self.observations!r} is not one of {sorted(OBSERVATION_SETS)}")
-        for key, lo, hi in (("rounds", 1, 1000), ("episodes_per_round", 1, 10_000), ("epochs", 1, 100_000),
+        for key, lo, hi in (("rounds", 0, 1000), ("episodes_per_round", 1, 10_000), ("epochs", 1, 100_000),
                             ("batch_size", 1, 1_000_000), ("n_candidates", 2, 4096)):
             value = getattr(self, key)
             if not (isinstance(value, (int, np.integer)) and lo <= value <= hi):
@@ -111,194 +113,13 @@ class DistilSettings:
         return float(self.beta[min(round_index, len(self.beta) - 1)])
 
     def config(self) -> PlaningEnvConfig:
-        return PlaningEnvConfig().with_changes(episode_s=self.episode_s, sea="irregular", spectrum="jonswap",
-                                               **OBSERVATION_SETS[self.observations])
+        """The env the student learns on: :data:`ENV_ID`'s model with the track's observations."""
+        return config_for_id(ENV_ID, episode_s=self.episode_s, spectrum="jonswap",
+                             **OBSERVATION_SETS[self.observations])
 
     def as_dict(self) -> dict:
         d = asdict(self)
         return {k: list(v) if isinstance(v, tuple) else v for k, v in d.items()}
-
-
-# --------------------------------------------------------------------------------------------------
-# The dataset
-# --------------------------------------------------------------------------------------------------
-FIELDS = ("obs", "damping", "residual", "denoised", "round", "episode_seed", "planner_acted")
-
-
-class Dataset:
-    """Aggregated labels: per state the raw observation, the damping action, the planner's residual
-    (argmax) and its denoised residual (NaN without a temperature), the round, the episode's seed and
-    whether the planner acted at that step."""
-
-    def __init__(self, obs_dim: int):
-        self.obs_dim = obs_dim
-        self.parts = {k: [] for k in FIELDS}
-        self.episodes = 0  # episodes rolled out so far (the next seed is seed + episodes)
-        self.rounds_done = 0
-
-    def add_episode(self, rows: dict) -> None:
-        for k in FIELDS:
-            self.parts[k].append(np.asarray(rows[k]))
-        self.episodes += 1
-
-    def arrays(self) -> dict:
-        out = {}
-        for k in FIELDS:
-            if self.parts[k]:
-                out[k] = np.concatenate(self.parts[k])
-            else:
-                out[k] = np.zeros((0, self.obs_dim) if k == "obs" else (0, 2) if k in ("damping", "residual",
-                                                                                        "denoised") else (0,))
-        return out
-
-    def __len__(self) -> int:
-        return int(sum(len(p) for p in self.parts["round"]))
-
-    def save(self, path: Path, settings: DistilSettings) -> None:
-        tmp = path.with_name(path.stem + ".tmp.npz")
-        np.savez_compressed(tmp, format=DATASET_FORMAT, episodes=self.episodes, rounds_done=self.rounds_done,
-                            observations=settings.observations, **self.arrays())
-        tmp.replace(path)  # never a half-written dataset (Ctrl-C during the write)
-
-    @classmethod
-    def load(cls, path: Path, settings: DistilSettings) -> Dataset:
-        with np.load(path) as data:
-            if int(data["format"]) != DATASET_FORMAT:
-                raise ValueError(f"{path}: dataset format {int(data['format'])}, expected {DATASET_FORMAT}")
-            if str(data["observations"]) != settings.observations:
-                raise ValueError(f"{path} holds {str(data['observations'])!r} observations, not "
-                                 f"{settings.observations!r}")
-            ds = cls(int(data["obs"].shape[1]))
-            for k in FIELDS:
-                ds.parts[k].append(np.asarray(data[k]))
-            ds.episodes, ds.rounds_done = int(data["episodes"]), int(data["rounds_done"])
-        return ds
-
-
-# --------------------------------------------------------------------------------------------------
-# The student
-# --------------------------------------------------------------------------------------------------
-def make_student(config: PlaningEnvConfig, seed: int = 0):
-    """An untrained SB3 PPO with the default MlpPolicy (2×64 tanh) on the env's observation space."""
-    import torch
-    from stable_baselines3 import PPO
-
-    from ..envs.sb3 import PlaningHullSB3VecEnv
-
-    torch.set_num_threads(1)
-    return PPO("MlpPolicy", PlaningHullSB3VecEnv(num_envs=1, config=config), seed=seed, device="cpu", verbose=0)
-
-
-def student_residual(model, obs_norm: np.ndarray) -> np.ndarray:
-    """π(obs) as SB3's deterministic predict gives it (the mean action, clipped to [−1, 1])."""
-    import torch
-
-    with torch.no_grad():
-        mean = _mean_action(model.policy, torch.as_tensor(np.atleast_2d(obs_norm), dtype=torch.float32))
-    return np.clip(mean.numpy().astype(np.float64), -1.0, 1.0)
-
-
-def _mean_action(policy, obs):
-    features = policy.extract_features(obs, policy.pi_features_extractor)
-    return policy.action_net(policy.mlp_extractor.forward_actor(features))
-
-
-class Normaliser:
-    """Observation statistics as VecNormalize applies them (so the saved VecNormalize reproduces them)."""
-
-    clip_obs = 10.0
-    epsilon = 1e-8
-
-    def __init__(self, mean, var, count):
-        self.mean, self.var, self.count = np.asarray(mean, np.float64), np.asarray(var, np.float64), float(count)
-
-    @classmethod
-    def of(cls, obs: np.ndarray) -> Normaliser:
-        obs = obs.astype(np.float64)
-        return cls(obs.mean(axis=0), obs.var(axis=0), len(obs))
-
-    def __call__(self, obs) -> np.ndarray:
-        x = np.asarray(obs, dtype=np.float64)
-        return np.clip((x - self.mean) / np.sqrt(self.var + self.epsilon), -self.clip_obs, self.clip_obs)
-
-    def save(self, config: PlaningEnvConfig, path: Path) -> None:
-        from stable_baselines3.common.vec_env import VecNormalize
-
-        from ..envs.sb3 import PlaningHullSB3VecEnv
-
-        vn = VecNormalize(PlaningHullSB3VecEnv(num_envs=1, config=config), training=False, norm_obs=True,
-                          norm_reward=False, clip_obs=self.clip_obs, epsilon=self.epsilon)
-        vn.obs_rms.mean, vn.obs_rms.var, vn.obs_rms.count = self.mean.copy(), self.var.copy(), self.count
-        vn.save(str(path))
-
-
-def targets(data: dict, settings: DistilSettings) -> np.ndarray:
-    """The regression target of π: the planner's residual (denoised with a temperature), clipped to [−1, 1]."""
-    label = data["denoised"] if settings.temperature is not None else data["residual"]
-    return np.clip(label, -1.0, 1.0)
-
-
-def fit(model, data: dict, settings: DistilSettings, seed: int = 0) -> dict:
-    """Fit π's mean-action network on the whole dataset by MSE (Adam, minibatches), from its current
-    weights, keeping the epoch with the least error on a held-out share (whole episodes held out, so
-    the error is of states from seas the fit did not see). Returns the fit's figures."""
-    import torch
-
-    obs, y = data["obs"], targets(data, settings)
-    if len(obs) < 10:
-        raise ValueError(f"{len(obs)} labels are too few to fit a student")
-    normaliser = Normaliser.of(obs)
-    x = normaliser(obs)
-    rng = np.random.default_rng(seed)
-    seeds = np.unique(data["episode_seed"])
-    held = rng.choice(seeds, size=max(1, int(round(settings.validation_share * len(seeds)))), replace=False)
-    val = np.isin(data["episode_seed"], held)
-    if val.all() or not val.any():  # a single episode: hold out its last share of steps instead
-        val = np.zeros(len(obs), dtype=bool)
-        val[-max(1, int(settings.validation_share * len(obs))):] = True
-    xt, yt = torch.as_tensor(x[~val], dtype=torch.float32), torch.as_tensor(y[~val], dtype=torch.float32)
-    xv, yv = torch.as_tensor(x[val], dtype=torch.float32), torch.as_tensor(y[val], dtype=torch.float32)
-    policy = model.policy
-    params = [*policy.mlp_extractor.policy_net.parameters(), *policy.action_net.parameters()]
-    optimiser = torch.optim.Adam(params, lr=settings.learning_rate)
-    generator = torch.Generator().manual_seed(seed)
-
-    def val_error():
-        with torch.no_grad():
-            pred = torch.clamp(_mean_action(policy, xv), -1.0, 1.0)
-            return ((pred - yv) ** 2).mean(dim=0).numpy()
-
-    best_err, best_state, best_epoch = val_error(), _actor_state(policy), 0
-    start_err = best_err.copy()
-    try:
-        for epoch in range(1, settings.epochs + 1):
-            order = torch.randperm(len(xt), generator=generator)
-            for i in range(0, len(xt), settings.batch_size):
-                idx = order[i:i + settings.batch_size]
-                loss = ((_mean_action(policy, xt[idx]) - yt[idx]) ** 2).mean()
-                optimiser.zero_grad()
-                loss.backward()
-                optimiser.step()
-            err = val_error()
-            if err.mean() < best_err.mean():
-                best_err, best_state, best_epoch = err, _actor_state(policy), epoch
-    except KeyboardInterrupt as stop:  # keep the best weights so far, with the statistics they were fitted on
-        _load_actor_state(policy, best_state)
-        stop.normaliser = normaliser
-        raise
-    _load_actor_state(policy, best_state)
-    var = y[val].var(axis=0)
-    return {"labels": int(len(obs)), "held_out": int(val.sum()), "best_epoch": best_epoch,
-            "held_out_mse": best_err.tolist(), "held_out_mse_before": start_err.tolist(),
-            "held_out_r2": (1.0 - best_err / np.maximum(var, 1e-12)).tolist(), "normaliser": normaliser}
-
-
-def _actor_state(policy) -> dict:
-    return {k: v.detach().clone() for k, v in policy.state_dict().items()}
-
-
-def _load_actor_state(policy, state: dict) -> None:
-    policy.load_state_dict(state)
 
 
 # --------------------------------------------------------------------------------------------------
@@ -383,9 +204,14 @@ class _Progress:
 # The run
 # --------------------------------------------------------------------------------------------------
 def distil(out_dir: str | Path, settings: DistilSettings | None = None, *, resume: bool = False,
-           stream=None) -> Path:
+           dataset: str | Path | None = None, stream=None) -> Path:
     """Run DAgger (see the module docstring) into ``out_dir`` and return the student's path
-    (``out_dir/ppo.zip``)."""
+    (``out_dir/ppo.zip``).
+
+    ``dataset``: start from the labels of another run (a ``dataset.npz`` of the same observation set, e.g.
+    a shipped one: :func:`dataset_path`), copied into ``out_dir``; the student is fitted on them first, and
+    ``settings.rounds`` = 0 stops there (a student from labels alone, no planner call).
+    """
     import torch
 
     from .progress import TrainingInterrupted
@@ -397,13 +223,22 @@ def distil(out_dir: str | Path, settings: DistilSettings | None = None, *, resum
     model_path = out / f"{ALGO}.zip"
     if not resume and dataset_path.exists():
         raise ValueError(f"{dataset_path} exists: resume it (--resume) or choose another --out")
+    if settings.rounds == 0 and dataset is None:
+        raise ValueError("rounds = 0 fits a student on given labels only: pass a dataset (--dataset)")
+    if dataset is not None:
+        if resume:
+            raise ValueError("start from a dataset or resume a run, not both")
+        source = Path(dataset)
+        if not source.is_file():
+            raise ValueError(f"dataset {str(source)!r} does not exist")
+        Dataset.load(source, settings).save(dataset_path, settings)
     torch.set_num_threads(1)
     config = settings.config()
     env = PlaningHullEnv(config=config)
     labeller = make_labeller(settings, env)
     obs_dim = env.observation_space.shape[0]
     history = []
-    if resume and dataset_path.exists():
+    if (resume or dataset is not None) and dataset_path.exists():
         dataset = Dataset.load(dataset_path, settings)
         if (out / "train_info.json").is_file():
             history = json.loads((out / "train_info.json").read_text()).get("distillation", {}).get("rounds", [])
@@ -426,8 +261,11 @@ def distil(out_dir: str | Path, settings: DistilSettings | None = None, *, resum
         with open(vecnormalize_path(model_path), "rb") as f:
             rms = pickle.load(f).obs_rms
         normaliser = Normaliser(rms.mean, rms.var, rms.count)
-    elif len(dataset):  # a dataset without its student (interrupted in round 0): fit it first
-        normaliser = fit(model, dataset.arrays(), settings)["normaliser"]
+    elif len(dataset):  # a dataset without its student (given, or interrupted in round 0): fit it first
+        result = fit(model, dataset.arrays(), settings, seed=settings.seed)
+        normaliser = result.pop("normaliser")
+        history.append({"round": "fit", "beta": None, "new_labels": 0, **result,
+                        "source": str(dataset) if dataset is not None else None})
 
     seas = [(hs, tp) for hs in settings.hs_m for tp in settings.tp_s]
     steps_per_episode = config.max_episode_steps
@@ -506,7 +344,7 @@ def _save_student(model, normaliser, config, settings, out: Path, history, label
     model.save(path)
     normaliser.save(config, vecnormalize_path(path))
     changes = OBSERVATION_SETS[settings.observations]
-    meta = {"algo": ALGO, "env_id": "PlaningHull-v1", "method": "distil", "timesteps": labels,
+    meta = {"algo": ALGO, "env_id": ENV_ID, "method": "distil", "timesteps": labels,
             "timesteps_done": labels, "interrupted": interrupted, "seed": settings.seed, "residual": "damping",
             "residual_scale": settings.residual_scale, "residual_gains": _jsonable_gains("damping"),
             "config_changes": {k: list(v) if isinstance(v, tuple) else v for k, v in changes.items()},
@@ -521,6 +359,16 @@ def _save_student(model, normaliser, config, settings, out: Path, history, label
         normaliser.save(config, folder / f"{ALGO}_vecnormalize_{labels}_steps.pkl")
 
 
+def shipped_dataset(name: str) -> Path:
+    """The labels a shipped student was distilled from (``planing_env/agents/zoo/<name>/dataset.npz``)."""
+    from importlib import resources
+
+    path = Path(str(resources.files("planing_env.agents").joinpath(f"zoo/{name}/{DATASET}")))
+    if not path.is_file():
+        raise ValueError(f"no shipped dataset {name!r} (expected {path})")
+    return path
+
+
 # --------------------------------------------------------------------------------------------------
 # The cost of a label
 # --------------------------------------------------------------------------------------------------
@@ -528,7 +376,7 @@ def label_rate(n_candidates: int = 16, horizon_s: float = 3.0, labels: int = 200
                tp_s=5.0, temperature=None, observations="standard") -> dict:
     """Labels per second of the planner driving one episode (one core: the planner's rows run serially)."""
     settings = DistilSettings(observations=observations, n_candidates=n_candidates, horizon_s=horizon_s,
-                              episode_s=labels * PlaningEnvConfig().dt + 1.0, temperature=temperature)
+                              episode_s=labels * config_for_id(ENV_ID).dt + 1.0, temperature=temperature)
     env = PlaningHullEnv(config=settings.config())
     labeller = make_labeller(settings, env)
     obs, _ = env.reset(seed=seed, options={"hs_m": hs_m, "tp_s": tp_s})
@@ -573,6 +421,9 @@ def add_arguments(p) -> None:
                    help="action = damping + scale · π (default 0.5; 1 copies the planner)")
     p.add_argument("--epochs", type=int, default=d.epochs, help="fitting epochs per round")
     p.add_argument("--resume", action="store_true", help="extend the dataset and the student in --out")
+    p.add_argument("--dataset", default=None, metavar="PATH|zoo:NAME",
+                   help="start from these labels (a dataset.npz of the same observation set, or a shipped one, "
+                        "e.g. zoo:distil_standard); with --rounds 0 the student is fitted on them alone")
     p.add_argument("--label-rate", action="store_true",
                    help="only measure the planner's labels per second at these settings and exit")
     p.add_argument("--json", action="store_true")
@@ -598,7 +449,10 @@ def run(args) -> int:
               f"horizon; {result['labels']} labels in {result['wall_s']:.1f} s)")
         return 0
     try:
-        model = distil(args.out, settings, resume=args.resume)
+        source = args.dataset
+        if source is not None and source.startswith("zoo:"):
+            source = shipped_dataset(source[4:])
+        model = distil(args.out, settings, resume=args.resume, dataset=source)
     except TrainingInterrupted as stop:
         print(f"{stop} (labels kept in {Path(args.out) / DATASET}; `--resume` extends them)", file=sys.stderr)
         return 130

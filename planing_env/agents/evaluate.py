@@ -3,7 +3,8 @@ controller (a classical controller, an SB3 model, or any callable ``obs -> actio
 
 Evaluation seeds start at :data:`EVAL_SEED_BASE` (10 000); training and tuning use seeds below it.
 Every run starts at 30 kn in calm-water equilibrium, in a JONSWAP sea of the condition's Hs and Tp
-drawn from the seed (the env's ``PlaningHull-v1`` with its defaults otherwise).
+drawn from the seed, in the env id's model (:data:`BENCHMARK_ENV_ID`, the newest ``PlaningHull-vN`` by default;
+``env_id="PlaningHull-v1"`` evaluates on an older model). Every report records the env id it ran on.
 
 ``planing-env evaluate --controller damping --grid smoke --json`` (or ``python -m planing_env.cli evaluate ...``;
 the command line sits above the agents, which never import it).
@@ -20,10 +21,13 @@ import numpy as np
 
 from ..controllers import CONTROLLERS, Policy, make_controller
 from ..envs import KNOT, PlaningEnvConfig, PlaningHullEnv
+from ..envs.config import LATEST_VERSION, config_for_id
 from ..envs.observation import CONFIG_FIELDS
 from .stats import interquartile_mean, paired_bootstrap, paired_runs
 
 EVAL_SEED_BASE = 10_000
+BENCHMARK_ENV_ID = f"PlaningHull-v{LATEST_VERSION}"
+"""The env id (its model, reward and observation defaults) the benchmark runs on unless told otherwise."""
 ORACLE_NAME = "mpc-oracle"  # the perfect-information reference (agents.oracle): plans on the env's own state
 
 
@@ -235,10 +239,12 @@ class EvaluationReport:
     overall: dict = field(default_factory=dict)
     track: str = "standard"
     runs: list = field(default_factory=list)  # one dict of RUN_FIELDS per run (absent from older result files)
+    env_id: str = "PlaningHull-v1"  # the model the grid ran on (absent from result files made before -v2: -v1's)
 
     def as_dict(self) -> dict:
-        return {"controller": self.controller, "grid": self.grid, "seed_offset": self.seed_offset,
-                "track": self.track, "overall": self.overall, "conditions": self.conditions, "runs": self.runs}
+        return {"controller": self.controller, "grid": self.grid, "env_id": self.env_id,
+                "seed_offset": self.seed_offset, "track": self.track, "overall": self.overall,
+                "conditions": self.conditions, "runs": self.runs}
 
     def terminated_runs(self) -> list[dict]:
         return [r for r in self.runs if r["terminated"]]
@@ -246,7 +252,7 @@ class EvaluationReport:
     def markdown(self) -> str:
         head = ("| Hs (m) | Tp (s) | speed (kn) | A1/10 CG (g) | A1/10 bow (g) | Wk rms crew (m/s²) | VDV crew | "
                 "slams crew | p A1/10 (kPa) | p max (kPa) | terminations |")
-        lines = [f"{self.controller} on grid {self.grid['name']} v{self.grid['version']}", "", head,
+        lines = [f"{self.controller} on grid {self.grid['name']} v{self.grid['version']} ({self.env_id})", "", head,
                  "|---|---|---|---|---|---|---|---|---|---|---|"]
         for c in self.conditions:
             lines.append(
@@ -289,23 +295,32 @@ class EvaluationReport:
 
 
 def evaluate(policy, grid: str | Grid = "smoke", *, seed_offset: int = 0, config: PlaningEnvConfig | None = None,
-             name: str | None = None) -> EvaluationReport:
-    """Run a policy over every condition and seed of a grid and report per condition and overall."""
+             name: str | None = None, env_id: str | None = None) -> EvaluationReport:
+    """Run a policy over every condition and seed of a grid and report per condition and overall.
+
+    The model is ``env_id``'s (default :data:`BENCHMARK_ENV_ID`); ``config`` replaces the id's configuration
+    (tuning and tests), and the report then records ``env_id`` or ``"custom"``.
+    """
     if isinstance(grid, str):
         if grid not in GRIDS:
             raise ValueError(f"grid {grid!r} is not one of {sorted(GRIDS)}")
         grid = GRIDS[grid]
     if not isinstance(seed_offset, (int, np.integer)) or seed_offset < 0:
         raise ValueError(f"seed_offset = {seed_offset!r} must be a non-negative integer")
-    config = (config or PlaningEnvConfig()).with_changes(episode_s=grid.duration_s, sea="irregular",
-                                                         spectrum="jonswap")
+    if config is None:
+        env_id = env_id or BENCHMARK_ENV_ID
+        config = config_for_id(env_id)
+    else:
+        env_id = env_id or "custom"
+    config = config.with_changes(episode_s=grid.duration_s, sea="irregular", spectrum="jonswap")
     pol = resolve_policy(policy, config)
     if getattr(pol, "observation_changes", None):
         config = config.with_changes(**pol.observation_changes)
     env = PlaningHullEnv(config=config)
     if hasattr(pol, "attach"):  # a planner on the simulator's state (mpc-oracle)
         pol.attach(env)
-    report = EvaluationReport(name or pol.name, grid.as_dict(), int(seed_offset), track=track_of(pol, config))
+    report = EvaluationReport(name or pol.name, grid.as_dict(), int(seed_offset), track=track_of(pol, config),
+                              env_id=env_id)
     for hs, tp in grid.conditions():
         runs = []
         for seed in grid.seeds:
@@ -360,10 +375,13 @@ def speed_matched_baselines(report: EvaluationReport, grid: str | Grid = "standa
     classical controller at the same speed, too, not only with ones that hold 30 kn.
     """
     speed = report.overall["mean_speed_mps"]
+    env_id = report.env_id if report.env_id != "custom" else None
+    config = config_for_id(env_id or BENCHMARK_ENV_ID)
     out = []
     for name in names:
-        controller = make_controller(name, PlaningEnvConfig(), target_speed_mps=speed)
-        out.append(evaluate(controller, grid, name=f"{name}@{speed / KNOT:.1f}kn", seed_offset=seed_offset))
+        controller = make_controller(name, config, target_speed_mps=speed)
+        out.append(evaluate(controller, grid, name=f"{name}@{speed / KNOT:.1f}kn", seed_offset=seed_offset,
+                            env_id=env_id))
     return out
 
 
@@ -495,11 +513,11 @@ def run_checkpoints(run_dir: str | Path) -> list[tuple[int, Path]]:
     return sorted(out, key=lambda x: x[0])
 
 
-def learning_curve(run_dir: str | Path, grid: Grid = CURVE_GRID) -> list[dict]:
+def learning_curve(run_dir: str | Path, grid: Grid = CURVE_GRID, env_id: str | None = None) -> list[dict]:
     """The overall evaluation of every checkpoint of a run on one fixed grid: return against timesteps."""
     rows = []
     for steps, model in run_checkpoints(run_dir):
-        report = evaluate(str(model), grid, name=f"{Path(run_dir).name}@{steps}")
+        report = evaluate(str(model), grid, name=f"{Path(run_dir).name}@{steps}", env_id=env_id)
         rows.append({"timesteps": steps, **report.overall})
     return rows
 
@@ -535,12 +553,14 @@ def _save_return_plot(fig, ax, ylabel: str, path) -> str:
     return str(path)
 
 
-def learning_curves(run_dirs, baselines=("damping", ORACLE_NAME), grid: Grid = CURVE_GRID, plot: str | None = None
-                    ) -> dict:
-    """Learning curves of several runs and the baselines' lines, all on ``grid``."""
-    curves = {Path(d).name: learning_curve(d, grid) for d in run_dirs}
-    lines = {name: evaluate(name, grid).overall for name in baselines}
-    result = {"grid": grid.as_dict(), "curves": curves, "baselines": lines}
+def learning_curves(run_dirs, baselines=("damping", ORACLE_NAME), grid: Grid = CURVE_GRID, plot: str | None = None,
+                    env_id: str | None = None) -> dict:
+    """Learning curves of several runs and the baselines' lines, all on ``grid`` in ``env_id``'s model
+    (default :data:`BENCHMARK_ENV_ID`, whatever the runs were trained on)."""
+    env_id = env_id or BENCHMARK_ENV_ID
+    curves = {Path(d).name: learning_curve(d, grid, env_id) for d in run_dirs}
+    lines = {name: evaluate(name, grid, env_id=env_id).overall for name in baselines}
+    result = {"grid": grid.as_dict(), "env_id": env_id, "curves": curves, "baselines": lines}
     if plot:
         result["plot"] = plot_curves(curves, lines, plot, grid)
     return result

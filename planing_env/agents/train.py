@@ -28,7 +28,7 @@ ALGOS = ("ppo", "sac", "td3", "tqc")
 EVAL_ENV_SEED = 5_000  # the callback's evaluation env: training-side seeds, not the evaluation grid's
 
 
-def load_hyperparams(algo: str, env_id: str = "PlaningHull-v1", path: str | Path | None = None) -> dict:
+def load_hyperparams(algo: str, env_id: str = "PlaningHull-v2", path: str | Path | None = None) -> dict:
     """The hyperparameter block of ``env_id`` in an rl-zoo3-style YAML file."""
     import yaml
 
@@ -97,7 +97,7 @@ def _algorithm(algo: str):
 
 def train(
     algo: str = "ppo",
-    env_id: str = "PlaningHull-v1",
+    env_id: str = "PlaningHull-v2",
     *,
     total_timesteps: int | None = None,
     n_envs: int | None = None,
@@ -337,8 +337,10 @@ def add_arguments(p) -> None:
     from .. import validity
 
     p.add_argument("--algo", choices=("ppo", "sac", "td3", "tqc"), default="ppo")
-    p.add_argument("--env", default="PlaningHull-v1",
-                   choices=("PlaningHull-v1", "PlaningHullRegular-v1", "PlaningHull-v0", "PlaningHullRegular-v0"))
+    from .. import ENV_IDS
+
+    p.add_argument("--env", default=ENV_IDS[0], choices=ENV_IDS,
+                   help=f"the env id to train on (default {ENV_IDS[0]}, the newest)")
     p.add_argument("--timesteps", type=int, default=None, help="default: the YAML's n_timesteps")
     p.add_argument("--n-envs", type=int, default=None, help="default: the YAML's n_envs")
     p.add_argument("--seed", type=int, default=0)

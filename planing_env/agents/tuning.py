@@ -2,9 +2,11 @@
 
 The objective is the env's own return (the same reward the learned agents maximise), averaged over
 the tuning conditions below; tuning seeds (1–99) are disjoint from the evaluation seeds (≥ 10 000).
-The result of ``python -m planing_env.agents.tuning`` (run 2026-12-17 on the ``-v1`` reward) is
-:data:`planing_env.controllers.TUNED_GAINS`, with the controllers it configures; the search space is
-below and the scores it printed are in the README's results section.
+The result of ``python -m planing_env.agents.tuning`` (run 2026-12-21 on the ``PlaningHull-v2`` model, whose
+reward is ``-v1``'s) is :data:`planing_env.controllers.TUNED_GAINS`, with the controllers it configures; the
+search space is below. On ``-v2`` (added resistance in waves) the best ``pi`` and ``damping`` gains are the
+``-v1`` ones; ``fixed`` runs at a higher throttle (0.85, tab 6°, from 0.55, 4°: waves now cost speed) and
+``seamanship`` eases off 2 kn per g of bow slam (from 0.5).
 """
 
 from __future__ import annotations
@@ -24,7 +26,9 @@ TUNING_DURATION_S = 120.0
 
 KN = KNOT
 SEARCH_SPACE = {
-    "fixed": {"throttle": (0.45, 0.55, 0.65), "tab_rad": (0.0, math.radians(2.0), math.radians(4.0))},
+    # Wider since -v2, whose best fixed settings lay at the -v1 space's edge (0.65, 4°), then at 0.75, 6°.
+    "fixed": {"throttle": (0.45, 0.55, 0.65, 0.75, 0.85, 1.0),
+              "tab_rad": tuple(math.radians(d) for d in (0.0, 2.0, 4.0, 6.0, 8.0))},
     "pi": {"target_speed_mps": (22 * KN, 26 * KN, 30 * KN), "kp_per_mps": (0.08, 0.32), "ki_per_m": (0.01, 0.04)},
     "damping": {"target_speed_mps": (22 * KN, 26 * KN, 30 * KN), "tab_base_rad": (0.0, math.radians(2.0)),
                 "k_pitch_rate": (0.25, 1.0), "k_pitch": (0.0, 1.0)},
@@ -40,10 +44,10 @@ def score(name: str, gains: dict, config=None) -> float:
     Runs the evaluation protocol's own loop (:func:`planing_env.agents.evaluate.evaluate`) on tuning
     grids, so tuning and evaluation cannot differ in anything but the seas and seeds.
     """
-    from ..envs import PlaningEnvConfig
+    from ..envs.config import LATEST_VERSION, config_for_version
     from .evaluate import Grid, evaluate
 
-    config = config or PlaningEnvConfig()
+    config = config or config_for_version(LATEST_VERSION)
     base = dict(TUNED_GAINS.get(name, {}))
     base.update(gains)
     returns = []

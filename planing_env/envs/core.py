@@ -258,9 +258,18 @@ class Fleet:
         configuration (strips, substeps, wave components, observation)."""
         rows = self.all_rows if rows is None else np.asarray(rows, dtype=np.int64)
         copy_row_arrays(self, source, i, rows)
+        generator = source.rngs[i]
+        state = generator.bit_generator.state if generator is not None else None
         for j in rows:
             self.episode_info[j] = dict(source.episode_info[i])
-            self.rngs[j] = copy.deepcopy(source.rngs[i])
+            # The generator's state copied into the row's own generator of the same kind: the same draws as
+            # a deep copy, without one (a deep copy per row was ~12 ms of a planner label's ~70).
+            mine = self.rngs[j]
+            if state is not None and mine is not None and mine is not generator and (
+                    type(mine.bit_generator) is type(generator.bit_generator)):
+                mine.bit_generator.state = state
+            else:
+                self.rngs[j] = copy.deepcopy(generator)
 
     # ------------------------------------------------------------------------------------------
     def _pack(self, cfg: PlaningEnvConfig) -> PackedHull:

@@ -1,6 +1,6 @@
 # rl-zoo3 format. PPO on the native batched env (planing_env.envs.sb3.PlaningHullSB3VecEnv).
 # Budget: the README's main job trains this on a 2-core machine in about 5 minutes (≤ 15 with evaluation).
-PlaningHull-v1:
+PlaningHull-v1: &irregular
   n_envs: 16
   n_timesteps: !!float 2e6
   policy: 'MlpPolicy'
@@ -16,7 +16,7 @@ PlaningHull-v1:
   use_sde: False
   policy_kwargs: "dict(log_std_init=-1.0, net_arch=dict(pi=[64, 64], vf=[64, 64]))"
 
-PlaningHullRegular-v1:
+PlaningHullRegular-v1: &regular
   n_envs: 16
   n_timesteps: !!float 6e5
   policy: 'MlpPolicy'
@@ -28,3 +28,7 @@ PlaningHullRegular-v1:
   gae_lambda: 0.95
   learning_rate: !!float 3e-4
   policy_kwargs: "dict(log_std_init=-1.0, net_arch=dict(pi=[64, 64], vf=[64, 64]))"
+
+# -v2 (RK3, added resistance in waves): the -v1 settings (the agents' budgets were not retuned for it).
+PlaningHull-v2: *irregular
+PlaningHullRegular-v2: *regular

@@ -1,5 +1,5 @@
 # rl-zoo3 format. SAC: one gradient step per environment step, so fewer timesteps in the same time.
-PlaningHull-v1:
+PlaningHull-v1: &irregular
   n_envs: 4
   n_timesteps: !!float 1.5e5
   policy: 'MlpPolicy'
@@ -15,7 +15,7 @@ PlaningHull-v1:
   ent_coef: 'auto'
   policy_kwargs: "dict(net_arch=[64, 64])"
 
-PlaningHullRegular-v1:
+PlaningHullRegular-v1: &regular
   n_envs: 4
   n_timesteps: !!float 1.5e5
   policy: 'MlpPolicy'
@@ -26,3 +26,7 @@ PlaningHullRegular-v1:
   learning_starts: 2000
   gamma: 0.99
   policy_kwargs: "dict(net_arch=[64, 64])"
+
+# -v2 (RK3, added resistance in waves): the -v1 settings (the agents' budgets were not retuned for it).
+PlaningHull-v2: *irregular
+PlaningHullRegular-v2: *regular

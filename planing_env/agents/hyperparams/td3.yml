@@ -1,5 +1,5 @@
 # rl-zoo3 format. TD3 with Gaussian action noise.
-PlaningHull-v1:
+PlaningHull-v1: &irregular
   n_envs: 4
   n_timesteps: !!float 1.5e5
   policy: 'MlpPolicy'
@@ -13,7 +13,7 @@ PlaningHull-v1:
   noise_std: 0.1
   policy_kwargs: "dict(net_arch=[64, 64])"
 
-PlaningHullRegular-v1:
+PlaningHullRegular-v1: &regular
   n_envs: 4
   n_timesteps: !!float 1.5e5
   policy: 'MlpPolicy'
@@ -26,3 +26,7 @@ PlaningHullRegular-v1:
   noise_type: 'normal'
   noise_std: 0.1
   policy_kwargs: "dict(net_arch=[64, 64])"
+
+# -v2 (RK3, added resistance in waves): the -v1 settings (the agents' budgets were not retuned for it).
+PlaningHull-v2: *irregular
+PlaningHullRegular-v2: *regular

@@ -1,5 +1,5 @@
 # rl-zoo3 format. TQC (sb3-contrib), when installed.
-PlaningHull-v1:
+PlaningHull-v1: &irregular
   n_envs: 4
   n_timesteps: !!float 1.5e5
   policy: 'MlpPolicy'
@@ -10,3 +10,6 @@ PlaningHull-v1:
   learning_starts: 2000
   gamma: 0.99
   policy_kwargs: "dict(net_arch=[64, 64], n_critics=2)"
+
+# -v2 (RK3, added resistance in waves): the -v1 settings (the agents' budgets were not retuned for it).
+PlaningHull-v2: *irregular

@@ -1,0 +1,211 @@
+"""The supervised half of distillation (:mod:`planing_env.agents.distil`): the aggregated labels, the student
+network and its fit.
+
+The student is the mean-action network of an SB3 PPO ``MlpPolicy``, regressed (mean squared error) on the
+planner's residual over ``damping``; its observation statistics are kept as ``VecNormalize`` applies them, so
+the saved model and statistics load as any trained SB3 model. ``settings`` below is a
+:class:`FitSettings` (a run's fitting fields and observation set).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Protocol
+
+import numpy as np
+
+from ..envs import PlaningEnvConfig
+
+
+class FitSettings(Protocol):
+    """What the fit and the dataset read of a run's settings (:class:`~planing_env.agents.distil.DistilSettings`)."""
+
+    observations: str
+    temperature: float | None
+    epochs: int
+    batch_size: int
+    learning_rate: float
+    validation_share: float
+
+DATASET_FORMAT = 1
+
+# --------------------------------------------------------------------------------------------------
+# The dataset
+# --------------------------------------------------------------------------------------------------
+FIELDS = ("obs", "damping", "residual", "denoised", "round", "episode_seed", "planner_acted")
+
+
+class Dataset:
+    """Aggregated labels: per state the raw observation, the damping action, the planner's residual
+    (argmax) and its denoised residual (NaN without a temperature), the round, the episode's seed and
+    whether the planner acted at that step."""
+
+    def __init__(self, obs_dim: int):
+        self.obs_dim = obs_dim
+        self.parts = {k: [] for k in FIELDS}
+        self.episodes = 0  # episodes rolled out so far (the next seed is seed + episodes)
+        self.rounds_done = 0
+
+    def add_episode(self, rows: dict) -> None:
+        for k in FIELDS:
+            self.parts[k].append(np.asarray(rows[k]))
+        self.episodes += 1
+
+    def arrays(self) -> dict:
+        out = {}
+        for k in FIELDS:
+            if self.parts[k]:
+                out[k] = np.concatenate(self.parts[k])
+            else:
+                out[k] = np.zeros((0, self.obs_dim) if k == "obs" else (0, 2) if k in ("damping", "residual",
+                                                                                        "denoised") else (0,))
+        return out
+
+    def __len__(self) -> int:
+        return int(sum(len(p) for p in self.parts["round"]))
+
+    def save(self, path: Path, settings: FitSettings) -> None:
+        tmp = path.with_name(path.stem + ".tmp.npz")
+        np.savez_compressed(tmp, format=DATASET_FORMAT, episodes=self.episodes, rounds_done=self.rounds_done,
+                            observations=settings.observations, **self.arrays())
+        tmp.replace(path)  # never a half-written dataset (Ctrl-C during the write)
+
+    @classmethod
+    def load(cls, path: Path, settings: FitSettings) -> Dataset:
+        with np.load(path) as data:
+            if int(data["format"]) != DATASET_FORMAT:
+                raise ValueError(f"{path}: dataset format {int(data['format'])}, expected {DATASET_FORMAT}")
+            if str(data["observations"]) != settings.observations:
+                raise ValueError(f"{path} holds {str(data['observations'])!r} observations, not "
+                                 f"{settings.observations!r}")
+            ds = cls(int(data["obs"].shape[1]))
+            for k in FIELDS:
+                ds.parts[k].append(np.asarray(data[k]))
+            ds.episodes, ds.rounds_done = int(data["episodes"]), int(data["rounds_done"])
+        return ds
+
+
+# --------------------------------------------------------------------------------------------------
+# The student
+# --------------------------------------------------------------------------------------------------
+def make_student(config: PlaningEnvConfig, seed: int = 0):
+    """An untrained SB3 PPO with the default MlpPolicy (2×64 tanh) on the env's observation space."""
+    import torch
+    from stable_baselines3 import PPO
+
+    from ..envs.sb3 import PlaningHullSB3VecEnv
+
+    torch.set_num_threads(1)
+    return PPO("MlpPolicy", PlaningHullSB3VecEnv(num_envs=1, config=config), seed=seed, device="cpu", verbose=0)
+
+
+def student_residual(model, obs_norm: np.ndarray) -> np.ndarray:
+    """π(obs) as SB3's deterministic predict gives it (the mean action, clipped to [−1, 1])."""
+    import torch
+
+    with torch.no_grad():
+        mean = _mean_action(model.policy, torch.as_tensor(np.atleast_2d(obs_norm), dtype=torch.float32))
+    return np.clip(mean.numpy().astype(np.float64), -1.0, 1.0)
+
+
+def _mean_action(policy, obs):
+    features = policy.extract_features(obs, policy.pi_features_extractor)
+    return policy.action_net(policy.mlp_extractor.forward_actor(features))
+
+
+class Normaliser:
+    """Observation statistics as VecNormalize applies them (so the saved VecNormalize reproduces them)."""
+
+    clip_obs = 10.0
+    epsilon = 1e-8
+
+    def __init__(self, mean, var, count):
+        self.mean, self.var, self.count = np.asarray(mean, np.float64), np.asarray(var, np.float64), float(count)
+
+    @classmethod
+    def of(cls, obs: np.ndarray) -> Normaliser:
+        obs = obs.astype(np.float64)
+        return cls(obs.mean(axis=0), obs.var(axis=0), len(obs))
+
+    def __call__(self, obs) -> np.ndarray:
+        x = np.asarray(obs, dtype=np.float64)
+        return np.clip((x - self.mean) / np.sqrt(self.var + self.epsilon), -self.clip_obs, self.clip_obs)
+
+    def save(self, config: PlaningEnvConfig, path: Path) -> None:
+        from stable_baselines3.common.vec_env import VecNormalize
+
+        from ..envs.sb3 import PlaningHullSB3VecEnv
+
+        vn = VecNormalize(PlaningHullSB3VecEnv(num_envs=1, config=config), training=False, norm_obs=True,
+                          norm_reward=False, clip_obs=self.clip_obs, epsilon=self.epsilon)
+        vn.obs_rms.mean, vn.obs_rms.var, vn.obs_rms.count = self.mean.copy(), self.var.copy(), self.count
+        vn.save(str(path))
+
+
+def targets(data: dict, settings: FitSettings) -> np.ndarray:
+    """The regression target of π: the planner's residual (denoised with a temperature), clipped to [−1, 1]."""
+    label = data["denoised"] if settings.temperature is not None else data["residual"]
+    return np.clip(label, -1.0, 1.0)
+
+
+def fit(model, data: dict, settings: FitSettings, seed: int = 0) -> dict:
+    """Fit π's mean-action network on the whole dataset by MSE (Adam, minibatches), from its current
+    weights, keeping the epoch with the least error on a held-out share (whole episodes held out, so
+    the error is of states from seas the fit did not see). Returns the fit's figures."""
+    import torch
+
+    obs, y = data["obs"], targets(data, settings)
+    if len(obs) < 10:
+        raise ValueError(f"{len(obs)} labels are too few to fit a student")
+    normaliser = Normaliser.of(obs)
+    x = normaliser(obs)
+    rng = np.random.default_rng(seed)
+    seeds = np.unique(data["episode_seed"])
+    held = rng.choice(seeds, size=max(1, int(round(settings.validation_share * len(seeds)))), replace=False)
+    val = np.isin(data["episode_seed"], held)
+    if val.all() or not val.any():  # a single episode: hold out its last share of steps instead
+        val = np.zeros(len(obs), dtype=bool)
+        val[-max(1, int(settings.validation_share * len(obs))):] = True
+    xt, yt = torch.as_tensor(x[~val], dtype=torch.float32), torch.as_tensor(y[~val], dtype=torch.float32)
+    xv, yv = torch.as_tensor(x[val], dtype=torch.float32), torch.as_tensor(y[val], dtype=torch.float32)
+    policy = model.policy
+    params = [*policy.mlp_extractor.policy_net.parameters(), *policy.action_net.parameters()]
+    optimiser = torch.optim.Adam(params, lr=settings.learning_rate)
+    generator = torch.Generator().manual_seed(seed)
+
+    def val_error():
+        with torch.no_grad():
+            pred = torch.clamp(_mean_action(policy, xv), -1.0, 1.0)
+            return ((pred - yv) ** 2).mean(dim=0).numpy()
+
+    best_err, best_state, best_epoch = val_error(), _actor_state(policy), 0
+    start_err = best_err.copy()
+    try:
+        for epoch in range(1, settings.epochs + 1):
+            order = torch.randperm(len(xt), generator=generator)
+            for i in range(0, len(xt), settings.batch_size):
+                idx = order[i:i + settings.batch_size]
+                loss = ((_mean_action(policy, xt[idx]) - yt[idx]) ** 2).mean()
+                optimiser.zero_grad()
+                loss.backward()
+                optimiser.step()
+            err = val_error()
+            if err.mean() < best_err.mean():
+                best_err, best_state, best_epoch = err, _actor_state(policy), epoch
+    except KeyboardInterrupt as stop:  # keep the best weights so far, with the statistics they were fitted on
+        _load_actor_state(policy, best_state)
+        stop.normaliser = normaliser
+        raise
+    _load_actor_state(policy, best_state)
+    var = y[val].var(axis=0)
+    return {"labels": int(len(obs)), "held_out": int(val.sum()), "best_epoch": best_epoch,
+            "held_out_mse": best_err.tolist(), "held_out_mse_before": start_err.tolist(),
+            "held_out_r2": (1.0 - best_err / np.maximum(var, 1e-12)).tolist(), "normaliser": normaliser}
+
+
+def _actor_state(policy) -> dict:
+    return {k: v.detach().clone() for k, v in policy.state_dict().items()}
+
+
+def _load_actor_state(policy, state: dict) -> None:
+    policy.load_state_dict(state)
