@@ -48,9 +48,18 @@ class Job:
         return [*self.argv, "--results", self.path]
 
 
-def _evaluate(controller: str, *extra: str) -> Job:
-    return Job(f"evaluate_{controller.replace(':', '_').replace('-', '_')}",
-               ("evaluate", "--controller", controller, "--grid", "standard", *extra))
+def _evaluate(controller: str, *extra: str, shifted: bool = False) -> Job:
+    stem = f"evaluate_{controller.replace(':', '_').replace('-', '_')}"
+    if shifted:  # the same grid with every seed shifted by SEED_SHIFT (seeds no model was chosen on)
+        return Job(f"{stem}_shifted", ("evaluate", "--controller", controller, "--grid", "standard", *extra,
+                                       "--seed-offset", str(SEED_SHIFT)))
+    return Job(stem, ("evaluate", "--controller", controller, "--grid", "standard", *extra))
+
+
+SEED_SHIFT = 4271
+"""The shifted grid's seed offset: fixed before any model was evaluated on it, never used to choose one."""
+DISTILLED = ("distil_standard", "distil_instrumented", "distil_privileged")
+"""The shipped students of `planing-env distil`, one per track (planing_env/agents/zoo/<name>/)."""
 
 
 # The training runs behind the shipped agents (`planing-env train ... --out runs/<name>`): not in the repository.
@@ -71,6 +80,10 @@ JOBS: tuple[Job, ...] = (
     _evaluate("zoo:ppo", "--speed-matched"),
     _evaluate("zoo:ppo_preview", "--speed-matched"),
     _evaluate("zoo:sac", "--speed-matched"),
+    *(_evaluate(f"zoo:{name}", "--speed-matched") for name in DISTILLED),
+    _evaluate("zoo:distil_standard", "--speed-matched", shifted=True),
+    _evaluate("zoo:distil_instrumented", "--speed-matched", shifted=True),
+    _evaluate("damping", shifted=True),
     _evaluate("fixed"),
     _evaluate("pi"),
     _evaluate("damping"),
@@ -294,6 +307,8 @@ def render_performance(docs: dict) -> str:
 
 
 def _display_name(controller: str) -> str:
+    if controller.startswith("zoo:distil_"):
+        return f"distilled {controller[len('zoo:distil_'):]} (zoo)"
     if controller.startswith("zoo:"):
         algo, _, variant = controller[4:].partition("_")
         return f"{algo.upper()}{' + ' + variant if variant else ''} (zoo)"
@@ -317,17 +332,22 @@ def render_results(docs: dict) -> str:
         data = doc["data"]
         reports = [EvaluationReport(**r) for r in data.get("results", [data])]
         reports[0].controller = _display_name(reports[0].controller)
+        for r in reports:
+            if r.seed_offset:
+                r.controller += f", seeds +{r.seed_offset}"
         first.append(reports[0])
         for r in reports[1:]:  # speed-matched rows name the row whose speed they hold
             r.controller = f"{r.controller} (as {reports[0].controller})"
             matched.append(r)
     grids = {(r.grid["name"], r.grid["version"]) for r in first + matched}
+    models = sorted({r.env_id for r in first + matched})
     g = first[0].grid
     runs = len(g["hs_m"]) * len(g["tp_s"]) * len(g["seeds"])
     grid = f"`{g['name']}` grid v{g['version']}" if len(grids) == 1 else "grids " + ", ".join(
         f"`{n}` v{v}" for n, v in sorted(grids))
     plural = "s" if runs != 1 else ""
-    head = (f"Results on the {grid} ({runs} run{plural} of {g['duration_s']:g} s per controller; {_dates(files)}, "
+    head = (f"Results on the {grid}, model {' and '.join(f'`{m}`' for m in models)} ({runs} run{plural} of "
+            f"{g['duration_s']:g} s per controller; {_dates(files)}, "
             f"planing-env {_versions(files)}; each row from `planing-env evaluate --controller <name> "
             f"--grid {g['name']} --results {RESULTS_DIR}/evaluate_<name>.json`, the agents' with "
             "`--speed-matched`):")
@@ -357,12 +377,12 @@ def render_goal(docs: dict) -> str:
     from planing_env.agents.stats import BOOTSTRAP_RESAMPLES
     from planing_env.units import KNOT
 
-    base = docs.get("evaluate_damping")
-    if base is None:
+    if docs.get("evaluate_damping") is None:
         return "(No damping evaluation file.)"
-    bar = base["data"]["overall"]
+    bars = {_grid_key(doc["data"], seeds=True): doc["data"] for doc in _evaluation_docs(docs)
+            if doc["data"].get("controller") == "damping"}
     files = [doc["data"]["results"] for doc in _evaluation_docs(docs) if doc["data"].get("results")]
-    planners = {_grid_key(r[0]): r[0] for r in files if r[0]["controller"] == ORACLE_NAME}
+    planners = {_grid_key(r[0], seeds=True): r[0] for r in files if r[0]["controller"] == ORACLE_NAME}
     lines = ["The bar each track has to clear, computed from the result files above (\"damping@speed\": `damping` "
              "holding the agent's mean speed; the planner: `mpc-oracle` on the same grid):", ""]
     lines += [f"- `{track}`: {goal.text()}." for track, goal in GOALS.items() if goal is not None]
@@ -379,18 +399,22 @@ def render_goal(docs: dict) -> str:
         if matched is None:
             continue
         track = agent.get("track", "standard")
+        base = bars.get(_grid_key(agent, seeds=True))
+        if base is None:  # no damping run on these seeds and this model
+            continue
+        bar = base["overall"]
         o, m = agent["overall"], matched["overall"]
         ratio = o["mean_return"] / bar["mean_return"]
         dv = (o["mean_speed_mps"] - bar["mean_speed_mps"]) / KNOT
         bow = o["a1_10_bow_g"] / m["a1_10_bow_g"] - 1.0
         vdv = o["vdv_crew"] / m["vdv_crew"] - 1.0
-        against_bar = paired_comparison(agent, base["data"])
+        against_bar = paired_comparison(agent, base)
         against_matched = paired_comparison(agent, matched)
         undated |= against_bar is None or against_matched is None
         ratio_ci = _interval(against_bar and against_bar["return"], "{:.3f}".format)
         bow_ci = _interval(against_matched and against_matched["bow"], lambda v: f"{100 * v:+.0f}")
         vdv_ci = _interval(against_matched and against_matched["vdv"], lambda v: f"{100 * v:+.0f}")
-        planner = planners.get(_grid_key(agent))
+        planner = planners.get(_grid_key(agent, seeds=True))
         planner_ratio = None if planner is None else o["mean_return"] / planner["overall"]["mean_return"]
         if planner is None or planner is agent:
             planner_cell = "—"
@@ -406,7 +430,9 @@ def render_goal(docs: dict) -> str:
                            bow_high=against_matched and against_matched["bow"]["high"],
                            vdv_high=against_matched and against_matched["vdv"]["high"], planner_ratio=planner_ratio)
             verdict = "no planner file" if met is None else "met" if met else "not met"
-        lines.append(f"| {_display_name(agent['controller'])} | {track} | {ratio:.3f}{ratio_ci} | {planner_cell} | "
+        shift = f", seeds +{agent['seed_offset']}" if agent.get("seed_offset") else ""
+        lines.append(f"| {_display_name(agent['controller'])}{shift} | {track} | {ratio:.3f}{ratio_ci} | "
+                     f"{planner_cell} | "
                      f"{dv:+.1f} | {100 * bow:+.0f}%{bow_ci} | {100 * vdv:+.0f}%{vdv_ci} | {o['terminations']} | "
                      f"{verdict} |")
     if undated:
@@ -415,9 +441,64 @@ def render_goal(docs: dict) -> str:
     return "\n".join(lines)
 
 
-def _grid_key(report: dict) -> tuple:
+LADDER = (("standard", "zoo:distil_standard"), ("standard", "zoo:finetuned_standard"),
+          ("instrumented", "zoo:distil_instrumented"), ("instrumented", "zoo:finetuned_instrumented"),
+          ("privileged", "zoo:distil_privileged"))
+"""The ladder's rungs: per track, the distilled student and the student fine-tuned on the reward."""
+
+
+def render_ladder(docs: dict) -> str:
+    """What each sensor is worth: per track the shipped agents against damping (the bar), damping holding
+    each agent's speed, and the planner (the ceiling), all on the standard grid and the same seas."""
+    from planing_env.agents.evaluate import ORACLE_NAME
+    from planing_env.units import KNOT
+
+    def row(label, track, r, bar, matched=None):
+        o = r["overall"]
+        causes = o.get("termination_causes") or {}
+        ends = str(o["terminations"]) + (" (" + ", ".join(f"{n} {c}" for c, n in causes.items()) + ")"
+                                         if causes else "")
+        vs = "" if matched is None else " ({:+.0f}%)"
+        bow = f"{o['a1_10_bow_g']:.2f}" + (vs.format(100 * (o['a1_10_bow_g'] / matched['a1_10_bow_g'] - 1))
+                                          if matched else "")
+        vdv = f"{o['vdv_crew']:.1f}" + (vs.format(100 * (o['vdv_crew'] / matched['vdv_crew'] - 1))
+                                        if matched else "")
+        return (f"| {track} | {label} | {o['mean_return']:.0f} | {o['mean_return'] / bar['mean_return']:.3f} | "
+                f"{o['mean_speed_mps'] / KNOT:.1f} | {bow} | {vdv} | {ends} |")
+
+    base = docs.get("evaluate_damping")
+    if base is None:
+        return "(No damping evaluation file.)"
+    bar = base["data"]["overall"]
+    stems = {f"evaluate_{c.replace(':', '_')}": (t, c) for t, c in LADDER}
+    present = [(stems[k], docs[k]) for k in stems if k in docs]
+    if not present:
+        return "(No distilled agent's result file yet: `planing-env distil`, then `python -m tools.zoo`.)"
+    model = base["data"].get("env_id", "PlaningHull-v1")
+    lines = [f"The ladder of information on the `standard` grid, model `{model}` "
+             f"({_dates([d for _, d in present] + [base])}; from the result files of the results table above). "
+             "Return / damping's: against `damping` at its own 30 kn target; bow A1/10 and crew VDV in brackets: "
+             "against `damping` holding the agent's mean speed (same seas):", "",
+             "| track | controller | return | / damping's | speed (kn) | bow A1/10 (g) | crew VDV (m/s^1.75) | "
+             "terminations |", "|---|---|---|---|---|---|---|---|",
+             row("damping (the bar)", "standard", base["data"], bar)]
+    for (track, controller), doc in present:
+        results = doc["data"]["results"]
+        matched = next((r["overall"] for r in results[1:] if r["controller"].startswith("damping@")), None)
+        lines.append(row(_display_name(controller), track, results[0], bar, matched))
+    oracle = docs.get("evaluate_mpc_oracle")
+    if oracle is not None:
+        first = oracle["data"]["results"][0] if "results" in oracle["data"] else oracle["data"]
+        lines.append(row(f"{ORACLE_NAME} (the ceiling)", "perfect information", first, bar))
+    return "\n".join(lines)
+
+
+def _grid_key(report: dict, seeds: bool = False) -> tuple:
+    """The grid a report ran (name, version, model; with ``seeds`` its seed offset too): reports compare
+    only on the same key (files without a model are -v1's)."""
     g = report.get("grid", {})
-    return g.get("name"), g.get("version")
+    key = g.get("name"), g.get("version"), report.get("env_id", "PlaningHull-v1")
+    return (*key, report.get("seed_offset", 0)) if seeds else key
 
 
 def render_reward_sweep(docs: dict) -> str:
@@ -486,6 +567,7 @@ TABLES = {
     "performance": render_performance,
     "results": render_results,
     "goal": render_goal,
+    "ladder": render_ladder,
     "regenerate": render_regenerate,
 }
 """Marker name → renderer of the block between ``<!-- table:NAME -->`` and ``<!-- /table:NAME -->``."""

@@ -569,7 +569,8 @@ def learning_curves(run_dirs, baselines=("damping", ORACLE_NAME), grid: Grid = C
 def learning_curves_text(result: dict) -> str:
     g = result["grid"]
     runs = len(g["hs_m"]) * len(g["tp_s"]) * len(g["seeds"])
-    lines = [f"Learning curves on grid `{g['name']}` ({runs} runs of {g['duration_s']:g} s: Hs "
+    model = result.get("env_id", "PlaningHull-v1")  # files before the -v2 benchmark ran on -v1
+    lines = [f"Learning curves on grid `{g['name']}`, model `{model}` ({runs} runs of {g['duration_s']:g} s: Hs "
              + ", ".join(f"{h:g}" for h in g["hs_m"]) + " m × Tp " + ", ".join(f"{t:g}" for t in g["tp_s"])
              + f" s, seed {', '.join(str(s) for s in g['seeds'])}: training-side seeds no run trained on).", "",
              "| run or baseline | timesteps | return | speed (kn) | A1/10 bow (g) | VDV crew | terminations |",
