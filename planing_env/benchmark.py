@@ -6,6 +6,7 @@ take the best of several repeats (this kind of machine is noisy) and say so.
 
 from __future__ import annotations
 
+import functools
 import math
 import platform
 import time
@@ -65,13 +66,35 @@ def verdict(ok: bool, detail: str = "") -> str:
     return word
 
 
+# Result files written before the keys named no env id measured the -v1 ids, under keys that named them.
+LEGACY_ENV_IDS = {"env_id": "PlaningHull-v1", "regular_env_id": "PlaningHullRegular-v1"}
+LEGACY_KEYS = {"env_steps_per_s": "PlaningHull-v1_steps_per_s",
+               "regular_env_steps_per_s": "PlaningHullRegular-v1_steps_per_s",
+               "kernel_only_steps_per_s": "PlaningHull-v1_kernel_only_steps_per_s"}
+
+
+def current_results(r: dict) -> dict:
+    """A benchmark's results with the current keys: a file written before the results recorded the ids
+    they measured (keys such as ``PlaningHull-v1_steps_per_s``, no ``env_id``) measured the -v1 ids with
+    RK4. A copy; ``r`` is left as it is."""
+    if "env_id" in r:
+        return r
+    r = {**LEGACY_ENV_IDS, "env_integrator": "rk4", **r}
+    for key, old in LEGACY_KEYS.items():
+        if old in r:
+            r[key] = r.pop(old)
+    return r
+
+
 def goal_table(r: dict) -> list[tuple[str, str, str]]:
     """(figure, value, goal and verdict) rows of a benchmark's results, the rows the README shows."""
+    r = current_results(r)
+    env, regular = f"`{r['env_id']}`", f"`{r.get('regular_env_id', '?')}`"
     rows = [
         (f"kernel control step, 10 m boat, 20 Hz, regular waves ({r['kernel_strips']:.0f} strips, "
-         f"{r['substeps_per_control_step']:.0f} substeps)", f"{r['kernel_step_us_regular']:.1f} µs",
+         f"{r['substeps_per_control_step']:.0f} RK4 substeps)", f"{r['kernel_step_us_regular']:.1f} µs",
          "well under 40 µs"),
-        (f"ns per strip per RK stage (regular / calm / irregular, {r['irregular_components']:.0f} components)",
+        (f"ns per strip per RK4 stage (regular / calm / irregular, {r['irregular_components']:.0f} components)",
          f"{r['ns_per_strip_stage_regular']:.1f} / {r['ns_per_strip_stage_calm']:.1f} / "
          f"{r['ns_per_strip_stage_irregular']:.1f}",
          f"≤ {GOAL_NS_PER_STRIP_STAGE:g} (regular): "
@@ -84,17 +107,19 @@ def goal_table(r: dict) -> list[tuple[str, str, str]]:
     if conv:
         seas = sorted({c["hs_m"] for c in conv})
         env_strips = conv[0]["env_strips"]
-        # (rows written before the RK3 rows existed have no "integrator": RK4's)
+        # (rows written before the RK3 rows existed have no "integrator" nor "env_integrator": RK4's)
+        env_integrator = conv[0].get("env_integrator", "rk4")
         cases = sorted({(c.get("integrator", "rk4"), c["strips"]) for c in conv}, key=lambda k: (k[0] != "rk4", -k[1]))
         for integrator, strips in cases:
             values = [c["max_abs_percent"] for c in conv
                       if c["strips"] == strips and c.get("integrator", "rk4") == integrator]
-            label = f"{strips} strips{' (the env)' if strips == env_strips else ''}"
-            label += "" if integrator == "rk4" else f", {integrator.upper()}"
+            label = f"{strips} strips, {integrator.upper()}"
+            label += f" (the env, {env})" if (strips, integrator) == (env_strips, env_integrator) else ""
+            # The criterion is the env's discretisation's, with either integrator (RK4: -v1's, RK3: -v2's).
             goal = (f"≤ {GOAL_CONVERGENCE_PERCENT:g}%: {verdict(max(values) <= GOAL_CONVERGENCE_PERCENT)}"
                     if strips == env_strips else "")
-            rows.append((f"irregular-sea statistics against 80 strips at Courant 0.125, {label}, substep "
-                         f"{1e3 * conv[0]['substep_s']:g} ms: largest difference of bow/CG A1/10 and "
+            rows.append((f"irregular-sea statistics, {label}, substep {1e3 * conv[0]['substep_s']:g} ms, against "
+                         "80 strips, RK4 at Courant 0.125: largest difference of bow/CG A1/10 and "
                          f"significant heave/pitch at Hs " + " / ".join(f"{hs:g}" for hs in seas) + " m",
                          " / ".join(f"{v:.2f}%" for v in values), goal))
     if "rk3_over_rk4_irregular" in r:
@@ -104,18 +129,18 @@ def goal_table(r: dict) -> list[tuple[str, str, str]]:
         cost = r["bottom_pressure_cost_percent"]
         rows.append(("bottom-pressure bookkeeping, irregular step with / without it", f"{cost:+.1f}%",
                      f"≤ 10%: {verdict(cost <= 10)}"))
-    if "PlaningHull-v1_steps_per_s" not in r:
+    if "env_steps_per_s" not in r:
         return rows
     ratio = r["step_cost_over_pendulum"]
     rows += [
-        (f"`PlaningHull-v1` steps/s through `gym.make` ({r['env_strips']:.0f} strips, {r['env_substeps']:.0f} "
-         "substeps)", thousands(r["PlaningHull-v1_steps_per_s"]), ""),
-        ("`PlaningHullRegular-v1` steps/s", thousands(r["PlaningHullRegular-v1_steps_per_s"]), ""),
+        (f"{env} steps/s through `gym.make` ({r['env_strips']:.0f} strips, {r['env_substeps']:.0f} "
+         f"{r['env_integrator'].upper()} substeps)", thousands(r["env_steps_per_s"]), ""),
+        (f"{regular} steps/s", thousands(r["regular_env_steps_per_s"]), ""),
         ("`Pendulum-v1` steps/s, interleaved with the env rows", thousands(r["pendulum_v1_steps_per_s"]),
-         f"a `PlaningHull-v1` step ≤ {GOAL_STEP_OVER_PENDULUM:g} × Pendulum: "
+         f"a {env} step ≤ {GOAL_STEP_OVER_PENDULUM:g} × Pendulum: "
          f"{verdict(ratio <= GOAL_STEP_OVER_PENDULUM, f'{ratio:.1f} ×')}"),
     ]
-    goal = f"a `PlaningHull-v1` step ≤ {GOAL_STEP_OVER_HALFCHEETAH:g} × HalfCheetah"
+    goal = f"a {env} step ≤ {GOAL_STEP_OVER_HALFCHEETAH:g} × HalfCheetah"
     if "halfcheetah_v5_steps_per_s" in r:
         cheetah = r["step_cost_over_halfcheetah"]
         rows.append(("MuJoCo `HalfCheetah-v5` steps/s, interleaved with the env rows",
@@ -123,12 +148,12 @@ def goal_table(r: dict) -> list[tuple[str, str, str]]:
                      f"{goal}: {verdict(cheetah <= GOAL_STEP_OVER_HALFCHEETAH, f'{cheetah:.2f} ×')}"))
     else:
         rows.append(("MuJoCo `HalfCheetah-v5` steps/s", "not measured (`pip install planing-env[bench]`)", goal))
-    if "PlaningHull-v1_kernel_only_steps_per_s" in r:
+    if "kernel_only_steps_per_s" in r:
         floors = f"{r['kernel_only_over_pendulum']:.1f} × Pendulum"
         if "kernel_only_over_halfcheetah" in r:
             floors += f", {r['kernel_only_over_halfcheetah']:.2f} × HalfCheetah"
-        rows.append(("`PlaningHull-v1`'s kernel alone (`Batch.step` of its one hull: no env Python, signals or "
-                     "bookkeeping), steps/s", thousands(r["PlaningHull-v1_kernel_only_steps_per_s"]),
+        rows.append((f"{env}'s kernel alone (`Batch.step` of its one hull: no env Python, signals or "
+                     "bookkeeping), steps/s", thousands(r["kernel_only_steps_per_s"]),
                      f"the step ratios if the rest of the step cost nothing: {floors}"))
     sizes = {k: k.removeprefix("vector_N").removesuffix("_hull_steps_per_s") for k in r if k.startswith("vector_N")}
     vector = sorted((int(n), r[k]) for k, n in sizes.items() if n.isdigit())
@@ -152,8 +177,10 @@ def goal_table(r: dict) -> list[tuple[str, str, str]]:
                      f"{r['native_over_sync_N64_kernel_only']:.1f} ×"))
     if "ppo_env_share" in r:
         share = r["ppo_env_share"]
-        label = (f"env share of wall time in SB3 PPO with the shipped hyperparameters ({r['ppo_n_envs']:.0f} envs)"
-                 if "ppo_n_envs" in r else "env share of wall time in a short SB3 PPO run (8 envs)")
+        ppo_env = f"`{r['ppo_env_id']}`" if "ppo_env_id" in r else env
+        label = (f"env share of wall time in SB3 PPO on {ppo_env} with its shipped hyperparameters "
+                 f"({r['ppo_n_envs']:.0f} envs)" if "ppo_n_envs" in r
+                 else "env share of wall time in a short SB3 PPO run (8 envs)")
         rows.append((label, f"{100 * share:.0f}%",
                      f"< {100 * GOAL_PPO_ENV_SHARE:.0f}%: {verdict(share < GOAL_PPO_ENV_SHARE)}"))
         if "ppo_env_share_kernel_only" in r:
@@ -164,7 +191,7 @@ def goal_table(r: dict) -> list[tuple[str, str, str]]:
     if "first_use_cold_s" in r:
         cold = r["first_use_cold_s"]
         message = "a message printed" if r.get("first_use_message_printed") else "**no message**"
-        rows.append(("first use, `import` to the first `PlaningHull-v1` step, empty / warm numba cache",
+        rows.append((f"first use, `import` to the first {env} step, empty / warm numba cache",
                      f"{cold:.0f} s / {r['first_use_warm_s']:.1f} s",
                      f"≤ {GOAL_FIRST_USE_S:g} s with a message: {verdict(cold <= GOAL_FIRST_USE_S)} ({message})"))
     rss_keys = [k for k in r if k.startswith("rss_mb_after_")]
@@ -241,39 +268,56 @@ CONVERGENCE_METRICS = ("a1_10_bow_g", "a1_10_cg_g", "significant_heave_m", "sign
 CONVERGENCE_SEAS = ((1.0, 5.0), (2.0, 7.0))  # JONSWAP (Hs m, T_p s): a middle sea of the env's range and its top
 
 
-def discretisation_convergence(cases=(30, 20, 15), *, seas=CONVERGENCE_SEAS, duration_s: float = 200.0,
-                               seed: int = 0, integrator: str = "rk4") -> list[dict]:
-    """Irregular-sea statistics of the 10 m boat towed at 30 kn in JONSWAP seas against an 80-strip
-    reference at Courant 0.125, for strip counts at the env's substep (its control step over its
-    substeps, ``PlaningEnvConfig``'s defaults). Per sea and strip count: the Courant number, the relative
-    differences (%) of the bow and CG A1/10 and the significant heave and pitch, and the largest of them.
-    What fewer strips would cost in accuracy, measured (the issue's criterion: within 1%). ``integrator``
-    is the method of the rows under test (the reference is RK4's)."""
-    from .envs.config import PlaningEnvConfig
+CONVERGENCE_SPEED_MPS = 15.4  # the 10 m boat towed at 30 kn
+CONVERGENCE_REFERENCE_STRIPS = 80
+
+
+def _convergence_run(hs: float, tp: float, n_strips: int, substep_s: float, integrator: str, duration_s: float,
+                     seed: int) -> dict:
     from .hull import patrol_10m
     from .seaway import IrregularSea
     from .simulation import irregular_sea_statistics
 
-    hull = patrol_10m()
-    speed = 15.4
-    config = PlaningEnvConfig()
+    return irregular_sea_statistics(patrol_10m(), CONVERGENCE_SPEED_MPS, IrregularSea("jonswap", hs, tp),
+                                    duration_s=duration_s, seed=seed, n_strips=n_strips, substep_s=substep_s,
+                                    integrator=integrator)
+
+
+@functools.lru_cache(maxsize=8)
+def _convergence_reference(hs: float, tp: float, duration_s: float, seed: int) -> dict:
+    """The 80-strip RK4 run at Courant 0.125 (deterministic: computed once per process for every
+    integrator's rows, the bench's RK4 and RK3 rows alike)."""
+    from .hull import patrol_10m
+
+    substep = 0.125 * patrol_10m().length_m / CONVERGENCE_REFERENCE_STRIPS / CONVERGENCE_SPEED_MPS
+    return _convergence_run(hs, tp, CONVERGENCE_REFERENCE_STRIPS, substep, "rk4", duration_s, seed)
+
+
+def discretisation_convergence(cases=(30, 20, 15), *, seas=CONVERGENCE_SEAS, duration_s: float = 200.0,
+                               seed: int = 0, integrator: str = "rk4") -> list[dict]:
+    """Irregular-sea statistics of the 10 m boat towed at 30 kn in JONSWAP seas against an 80-strip RK4
+    reference at Courant 0.125, for strip counts at the env's substep (its control step over its
+    substeps: the newest id's defaults, ``config_for_version(LATEST_VERSION)``). Per sea and strip
+    count: the Courant number, the relative differences (%) of the bow and CG A1/10 and the significant
+    heave and pitch, and the largest of them. What fewer strips would cost in accuracy, measured (the
+    issue's criterion: within 1%). ``integrator`` is the method of the rows under test (the reference is
+    RK4's); each row also records the env's own (``env_integrator``)."""
+    from .envs.config import LATEST_VERSION, config_for_version
+    from .hull import patrol_10m
+
+    length = patrol_10m().length_m
+    speed = CONVERGENCE_SPEED_MPS
+    config = config_for_version(LATEST_VERSION)
     substep = config.dt / config.n_substeps
-    ref_strips = 80
-    ref_substep = 0.125 * hull.length_m / ref_strips / speed
     rows = []
     for hs, tp in seas:
-        sea = IrregularSea("jonswap", hs, tp)
-
-        def run(n_strips, h, integ="rk4", sea=sea):
-            return irregular_sea_statistics(hull, speed, sea, duration_s=duration_s, seed=seed, n_strips=n_strips,
-                                            substep_s=h, integrator=integ)
-
-        reference = run(ref_strips, ref_substep)
+        reference = _convergence_reference(hs, tp, duration_s, seed)
         for n_strips in cases:
-            stats = run(n_strips, substep, integrator)
+            stats = _convergence_run(hs, tp, n_strips, substep, integrator, duration_s, seed)
             diffs = {k: 100.0 * (stats[k] / reference[k] - 1.0) for k in CONVERGENCE_METRICS}
             rows.append({"hs_m": hs, "tp_s": tp, "strips": n_strips, "substep_s": substep, "integrator": integrator,
-                         "courant": substep * speed / (hull.length_m / n_strips), "env_strips": config.n_strips,
+                         "courant": substep * speed / (length / n_strips), "env_strips": config.n_strips,
+                         "env_integrator": config.integrator,
                          **{f"{k}_percent": v for k, v in diffs.items()},
                          "max_abs_percent": max(abs(v) for v in diffs.values()),
                          **{f"reference_{k}": reference[k] for k in CONVERGENCE_METRICS}})
@@ -300,19 +344,22 @@ class _TimedCalls:
 
 
 def ppo_env_share(rollouts: int = 2) -> dict:
-    """Wall time of a short SB3 PPO run with the shipped hyperparameters (``agents/hyperparams/ppo.yml``:
-    its n_envs, n_steps, batch size, epochs, network and VecNormalize; PyTorch on one thread, as
-    ``planing-env train`` runs it) on the native batched env, and the env's share of it."""
+    """Wall time of a short SB3 PPO run on the bench's env id with its shipped hyperparameters
+    (``agents/hyperparams/ppo.yml``: its n_envs, n_steps, batch size, epochs, network and VecNormalize;
+    PyTorch on one thread, as ``planing-env train`` runs it) on the native batched env, and the env's
+    share of it."""
     import torch
     from stable_baselines3 import PPO
     from stable_baselines3.common.vec_env import VecNormalize
 
     from .agents.train import load_hyperparams, split_hyperparams
+    from .envs.bench import ENV_ID
+    from .envs.config import config_for_id
     from .envs.sb3 import PlaningHullSB3VecEnv
 
-    setup = split_hyperparams(load_hyperparams("ppo", "PlaningHull-v1"))
+    setup = split_hyperparams(load_hyperparams("ppo", ENV_ID))
     n_envs, hp = setup.n_envs, setup.model_kwargs
-    venv = PlaningHullSB3VecEnv(num_envs=n_envs)
+    venv = PlaningHullSB3VecEnv(num_envs=n_envs, config=config_for_id(ENV_ID))
     in_env = _TimedCalls(venv, "step_wait")
     # The kernel's part of it (a fleet of 16 or more hulls calls Batch.step; a smaller one steps in one
     # fused call, which this cannot split): the floor of the env share if the env's Python cost nothing.
@@ -329,7 +376,8 @@ def ppo_env_share(rollouts: int = 2) -> dict:
     finally:
         torch.set_num_threads(threads)
     env_s = in_env.seconds
-    out = {"ppo_wall_s": wall, "ppo_env_s": env_s, "ppo_env_share": env_s / wall, "ppo_n_envs": n_envs}
+    out = {"ppo_env_id": ENV_ID, "ppo_wall_s": wall, "ppo_env_s": env_s, "ppo_env_share": env_s / wall,
+           "ppo_n_envs": n_envs}
     if in_kernel.calls:
         out["ppo_kernel_s"] = in_kernel.seconds
         out["ppo_kernel_share"] = in_kernel.seconds / wall
@@ -339,9 +387,14 @@ def ppo_env_share(rollouts: int = 2) -> dict:
 
 
 def run_benchmark(*, quick: bool = False, include_env: bool = True) -> BenchmarkResult:
+    from .envs.bench import ENV_ID, REGULAR_ENV_ID
+    from .envs.config import config_for_id
     from .seaway import IrregularSea, RegularWave
 
     res = BenchmarkResult()
+    # The ids the env rows measure and whose discretisation the convergence rows hold to the criterion.
+    env_config = config_for_id(ENV_ID)
+    res.rows.update({"env_id": ENV_ID, "regular_env_id": REGULAR_ENV_ID, "env_integrator": env_config.integrator})
     repeats = 3 if quick else 7
     number = 100 if quick else 500
     regular = RegularWave(0.5, 30.0).components()
@@ -374,23 +427,22 @@ def run_benchmark(*, quick: bool = False, include_env: bool = True) -> Benchmark
     res.rows["repeats"] = repeats
     res.rows["real_time_factor_model_scale"] = model_scale_real_time_factor(5.0 if quick else 20.0)
     seas = CONVERGENCE_SEAS[:1] if quick else CONVERGENCE_SEAS
-    res.rows["convergence"] = discretisation_convergence(seas=seas)
-    res.rows["convergence"] += discretisation_convergence((30,), seas=seas, integrator="rk3")
+    # RK4 (the -v0/-v1 ids') at the env's strip count and fewer, and RK3 (-v2's) at the env's, against one
+    # 80-strip RK4 reference per sea (computed once).
+    res.rows["convergence"] = discretisation_convergence(seas=seas, integrator="rk4")
+    res.rows["convergence"] += discretisation_convergence((env_config.n_strips,), seas=seas, integrator="rk3")
     res.notes.append(
         "10 m boat (patrol-10m), 30 kn, 40 strips, 20 Hz control; regular: H = 0.5 m, λ = 30 m; irregular: "
         f"JONSWAP Hs = 1 m, Tp = 5 s, {len(irregular)} components. Best of {repeats} × {number} steps."
     )
     if include_env:
+        from .envs.bench import env_benchmark
+
+        res.rows.update(env_benchmark(quick=quick))
         try:
-            from .envs.bench import env_benchmark
+            res.rows.update(ppo_env_share(1 if quick else 2))
         except ImportError:
-            res.notes.append("environment timings: planing_env.envs not available")
-        else:
-            res.rows.update(env_benchmark(quick=quick))
-            try:
-                res.rows.update(ppo_env_share(1 if quick else 2))
-            except ImportError:
-                res.notes.append("PPO env share: stable-baselines3 not installed (the agents extra)")
+            res.notes.append("PPO env share: stable-baselines3 not installed (the agents extra)")
     return res
 
 

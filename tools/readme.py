@@ -283,10 +283,11 @@ def render_drop_gauge(docs: dict) -> str:
 
 
 def render_performance(docs: dict) -> str:
-    from planing_env.benchmark import goal_table
+    from planing_env.benchmark import current_results, goal_table
 
     doc = docs["bench"]
-    r = doc["data"]["results"]
+    r = current_results(doc["data"]["results"])  # (a file from before the results named their env id: -v1's)
+    env_rows = f"; the env rows on `{r['env_id']}`" if "env_steps_per_s" in r else ""
     m = doc.get("machine") or {}
     cores = f"{m['cpu_count']}-core " if m.get("cpu_count") else ""
     load = m.get("load_average")
@@ -294,7 +295,7 @@ def render_performance(docs: dict) -> str:
     load = f" (5-min load average {load[1]:.1f} when it finished)" if load else ""
     lines = [
         f"{_source(doc)}, on a {cores}{m.get('machine', '?')} machine{load}; best of {r['repeats']:.0f} (kernel) and "
-        f"{r.get('env_repeats', 0):.0f} (env) repeats, measured side by side in one run:",
+        f"{r.get('env_repeats', 0):.0f} (env) repeats, measured side by side in one run{env_rows}:",
         *(["", "**Measured while other work loaded the machine; the timings are not representative: rerun "
                "`python -m tools.readme --regenerate --only bench` on a quiet machine.**"] if busy else []),
         "",

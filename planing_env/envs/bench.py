@@ -11,6 +11,12 @@ from functools import partial
 import gymnasium as gym
 import numpy as np
 
+from .config import LATEST_VERSION
+
+# The ids the bench measures: the newest model's (the results record them: "env_id", "regular_env_id").
+ENV_ID = f"PlaningHull-v{LATEST_VERSION}"
+REGULAR_ENV_ID = f"PlaningHullRegular-v{LATEST_VERSION}"
+
 
 def _steps_per_second(env, n_steps: int, repeats: int, vector: bool = False) -> float:
     """Best steps/s over ``repeats`` runs of ``n_steps`` random actions (resets included as they come)."""
@@ -89,7 +95,7 @@ def _rss_mb() -> float:
 
 def memory_growth(n_small: int = 10_000, n_large: int = 1_000_000) -> tuple[float, float]:
     """Peak RSS (MB) after ``n_small`` and after ``n_large`` steps of one env (with resets)."""
-    env = gym.make("planing_env:PlaningHull-v1")
+    env = gym.make(f"planing_env:{ENV_ID}")
     env.reset(seed=0)
     a = np.array([0.6, -0.9], dtype=np.float32)
     small = large = 0.0
@@ -110,7 +116,7 @@ import time
 t0 = time.perf_counter()
 import gymnasium as gym
 import planing_env
-env = gym.make("PlaningHull-v1")
+env = gym.make({env_id!r})
 env.reset(seed=0)
 env.step(env.action_space.sample())
 print(time.perf_counter() - t0)
@@ -133,8 +139,8 @@ def first_use_seconds() -> dict:
         env = {**os.environ, "NUMBA_CACHE_DIR": cache}
         env.pop(_compile.QUIET_ENV, None)
         for label in ("cold", "warm"):
-            run = subprocess.run([sys.executable, "-c", FIRST_USE_SCRIPT], env=env, capture_output=True, text=True,
-                                 timeout=900, check=True)
+            run = subprocess.run([sys.executable, "-c", FIRST_USE_SCRIPT.format(env_id=ENV_ID)], env=env,
+                                 capture_output=True, text=True, timeout=900, check=True)
             out[f"first_use_{label}_s"] = float(run.stdout.strip().splitlines()[-1])
             if label == "cold":
                 out["first_use_message_printed"] = _compile.COMPILE_MESSAGE.split("(")[0].strip() in run.stderr
@@ -146,11 +152,11 @@ def _vector_modes_n64(n_steps: int, repeats: int) -> dict:
     Gymnasium's SyncVectorEnv of the same env, and the native env's kernel alone, interleaved repeat by
     repeat (:func:`_interleaved_best`)."""
     rows: dict = {}
-    envs = {mode: gym.make_vec("PlaningHull-v1", num_envs=64, parallel_kernel=flag)
+    envs = {mode: gym.make_vec(ENV_ID, num_envs=64, parallel_kernel=flag)
             for mode, flag in (("serial", False), ("threaded", True), ("measured", None))}
-    envs["sync"] = gym.make_vec("PlaningHull-v1", num_envs=64, vectorization_mode="sync")
+    envs["sync"] = gym.make_vec(ENV_ID, num_envs=64, vectorization_mode="sync")
     # The same native env's kernel alone: what native / sync would be if the env's Python cost nothing.
-    envs["kernel"] = gym.make_vec("PlaningHull-v1", num_envs=64)
+    envs["kernel"] = gym.make_vec(ENV_ID, num_envs=64)
     measures = {mode: partial(_vector_hull_steps_per_second, venv, 64, n_steps, 1) for mode, venv in envs.items()}
     measures["sync"] = partial(_vector_hull_steps_per_second, envs["sync"], 64, max(20, n_steps // 4), 1)
     measures["kernel"] = partial(_kernel_hull_steps_per_second, envs["kernel"], 64, n_steps, 1)
@@ -178,34 +184,36 @@ def _halfcheetah():
 def env_benchmark(quick: bool = False) -> dict:
     import planing_env  # noqa: F401  (registers the ids)
 
-    from .config import PlaningEnvConfig
+    from .config import config_for_id
 
     repeats = 2 if quick else 5
     n = 300 if quick else 2000
-    config = PlaningEnvConfig()
-    rows: dict = {"env_strips": config.n_strips, "env_substeps": config.n_substeps, "env_repeats": repeats}
-    # The single-env rows are ratios of each other: measured round by round, interleaved.
-    singles = {"pendulum_v1": gym.make("Pendulum-v1"), "PlaningHull-v1": gym.make("PlaningHull-v1"),
-               "PlaningHullRegular-v1": gym.make("PlaningHullRegular-v1")}
+    config = config_for_id(ENV_ID)
+    rows: dict = {"env_id": ENV_ID, "regular_env_id": REGULAR_ENV_ID, "env_integrator": config.integrator,
+                  "env_strips": config.n_strips, "env_substeps": config.n_substeps, "env_repeats": repeats}
+    # The single-env rows are ratios of each other: measured round by round, interleaved. (Their keys name
+    # no id: the results record which ids they measured.)
+    singles = {"pendulum_v1": gym.make("Pendulum-v1"), "env": gym.make(ENV_ID),
+               "regular_env": gym.make(REGULAR_ENV_ID)}
     cheetah = _halfcheetah()
     if cheetah is not None:
         singles["halfcheetah_v5"] = cheetah
     # The env's kernel alone (the single env's batch of one hull): a floor under the step ratios, what they
     # would be if everything of the step outside the compiled kernel cost nothing.
     measures = {f"{name}_steps_per_s": partial(_steps_per_second, env, n, 1) for name, env in singles.items()}
-    measures["PlaningHull-v1_kernel_only_steps_per_s"] = partial(
-        _kernel_hull_steps_per_second, gym.make("PlaningHull-v1"), 1, max(100, n // 4), 4)
+    measures["kernel_only_steps_per_s"] = partial(_kernel_hull_steps_per_second, gym.make(ENV_ID), 1,
+                                                  max(100, n // 4), 4)
     rows.update(_interleaved_best(measures, repeats))
-    best_kernel = rows["PlaningHull-v1_kernel_only_steps_per_s"]
-    rows["step_cost_over_pendulum"] = rows["pendulum_v1_steps_per_s"] / rows["PlaningHull-v1_steps_per_s"]
+    best_kernel = rows["kernel_only_steps_per_s"]
+    rows["step_cost_over_pendulum"] = rows["pendulum_v1_steps_per_s"] / rows["env_steps_per_s"]
     rows["kernel_only_over_pendulum"] = rows["pendulum_v1_steps_per_s"] / best_kernel
     if cheetah is not None:
-        rows["step_cost_over_halfcheetah"] = rows["halfcheetah_v5_steps_per_s"] / rows["PlaningHull-v1_steps_per_s"]
+        rows["step_cost_over_halfcheetah"] = rows["halfcheetah_v5_steps_per_s"] / rows["env_steps_per_s"]
         rows["kernel_only_over_halfcheetah"] = rows["halfcheetah_v5_steps_per_s"] / best_kernel
     # Native vector env against Gymnasium's SyncVectorEnv of the same env.
     sizes = (1, 16, 64) if quick else (1, 16, 64, 256)
     for size in sizes:
-        venv = gym.make_vec("PlaningHull-v1", num_envs=size)
+        venv = gym.make_vec(ENV_ID, num_envs=size)
         steps = max(20, (n if not quick else 100) // max(1, size // 4))
         rows[f"vector_N{size}_hull_steps_per_s"] = _vector_hull_steps_per_second(venv, size, steps, repeats)
     rows.update(_vector_modes_n64(40 if quick else 150, repeats))
