@@ -41,6 +41,28 @@ def _as_legacy(r: dict) -> dict:
     return old
 
 
+def test_the_committed_bench_measured_the_newest_ids_and_both_integrators():
+    # A version bump owes a regenerated bench: the file names the ids it measured, the newest.
+    from planing_env.envs.bench import ENV_ID, REGULAR_ENV_ID
+    from planing_env.envs.config import LATEST_VERSION, config_for_id
+
+    r = _file_results()
+    assert (ENV_ID, REGULAR_ENV_ID) == (f"PlaningHull-v{LATEST_VERSION}", f"PlaningHullRegular-v{LATEST_VERSION}")
+    assert (r["env_id"], r["regular_env_id"], r["ppo_env_id"]) == (ENV_ID, REGULAR_ENV_ID, ENV_ID)
+    config = config_for_id(ENV_ID)
+    assert r["env_integrator"] == config.integrator and r["env_strips"] == config.n_strips
+    assert not [k for k in r if k.startswith("PlaningHull")]  # the keys name no id
+    # Convergence: RK4 at the env's strips and fewer, RK3 at the env's, in every sea, one reference per sea.
+    conv = r["convergence"]
+    seas = {c["hs_m"] for c in conv}
+    assert {(c["integrator"], c["strips"]) for c in conv} >= {("rk4", config.n_strips), ("rk3", config.n_strips)}
+    for integrator in ("rk4", "rk3"):
+        assert {c["hs_m"] for c in conv if c["integrator"] == integrator} == seas
+    for hs in seas:
+        assert len({c["reference_a1_10_bow_g"] for c in conv if c["hs_m"] == hs}) == 1
+    assert 0 < r["rk3_over_rk4_irregular"] < 2
+
+
 def test_the_rows_name_the_env_id_the_results_record():
     rows = goal_table(_as_newest(_results()))
     labels = " ".join(row[0] + row[2] for row in rows)
