@@ -2,10 +2,12 @@
 
 Two runs in the same realisation of the sea (the same seed): towed at a constant 30 kn, as in a towing
 tank, and free running with the tabs at 2° and the throttle that holds 30 kn in calm water (thrust from
-the stern drives). A run the kernel stops (the boat blows over or nose-dives: try --hs 1.0) is reported
-as such. `simulation.irregular_sea_statistics` discards a transient, then counts one impact peak
-per positive excursion of the low-passed vertical acceleration and reports A1/3 and A1/10, the mean of
-the highest third and tenth of the peaks, at the CG and the bow.
+the stern drives), which the waves slow down (the simulation API's default model, v2, adds Savitsky &
+Brown's added resistance; ``model="v1"``, the strip theory alone, would not). A run the kernel stops
+(the boat blows over or nose-dives: try --hs 1.0) is reported as such.
+`simulation.irregular_sea_statistics` discards a transient, then counts one impact peak per positive
+excursion of the low-passed vertical acceleration and reports A1/3 and A1/10, the mean of the highest
+third and tenth of the peaks, at the CG and the bow.
 
 The second half checks the sea itself: the elevation of the same components at a fixed point, its
 spectrum estimated by Welch's method, against the target S(f) = 2π S(ω = 2πf); and the spectrum the

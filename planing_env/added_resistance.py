@@ -55,6 +55,9 @@ SAVITSKY_BROWN_EXTRAPOLATED = "savitsky-brown-extrapolated"
 MODELS = (SAVITSKY_BROWN, SAVITSKY_BROWN_EXTRAPOLATED)
 """The names the faces accept (``PlaningEnvConfig.added_resistance``, ``planing-env irregular
 --added-resistance``, ``simulate(added_resistance=...)``)."""
+NONE = "none"
+"""``simulate(added_resistance="none")``, ``--added-resistance none``: no empirical term, whatever the model
+version's (None leaves the choice to the model)."""
 
 SAVITSKY_BROWN_RANGE = {
     "L/b": (3.0, 5.0),
@@ -235,16 +238,19 @@ def model_table(name: str | None, hull: Hull, hs_m: float) -> AddedResistanceTab
 
 
 def resolve(added_resistance, hull: Hull, seaway, towed_speed_mps: float | None = None) -> AddedResistanceTable | None:
-    """What ``simulate(added_resistance=...)`` packs: None (off); an :class:`AddedResistanceTable` as given;
-    or a model name of :data:`MODELS`, made into the table for the seaway's H1/3 (an ``IrregularSea``;
-    in calm water none). S&B's is an irregular-sea regression: a regular wave or a component array with a
-    model name raises ValueError (give a table instead). A towing speed (``towed_speed_mps``) is checked
-    against the regression's range too: the kernel would hold the V/√L 6 value above it, which is fine for
-    a free hull passing through but not for a speed the user prescribes."""
-    if added_resistance is None or isinstance(added_resistance, AddedResistanceTable):
+    """What ``simulate(added_resistance=...)`` packs: None or :data:`NONE` (off); an
+    :class:`AddedResistanceTable` as given; or a model name of :data:`MODELS`, made into the table for the
+    seaway's H1/3 (an ``IrregularSea``; in calm water none). S&B's is an irregular-sea regression: a
+    regular wave or a component array with a model name raises ValueError (give a table instead). A
+    towing speed (``towed_speed_mps``) is checked against the regression's range too: the kernel would
+    hold the V/√L 6 value above it, which is fine for a free hull passing through but not for a speed the
+    user prescribes."""
+    if added_resistance is None or added_resistance == NONE:
+        return None
+    if isinstance(added_resistance, AddedResistanceTable):
         return added_resistance
     if not isinstance(added_resistance, str):
-        raise ValueError(f"added_resistance must be None, an AddedResistanceTable or one of {MODELS}, "
+        raise ValueError(f"added_resistance must be None, {NONE!r}, an AddedResistanceTable or one of {MODELS}, "
                          f"got {added_resistance!r}")
     check_model(added_resistance)
     from .seaway import CalmWater, IrregularSea
@@ -260,6 +266,6 @@ def resolve(added_resistance, hull: Hull, seaway, towed_speed_mps: float | None 
     return savitsky_brown_table(hull, seaway.hs_m, extrapolate_wave_height=extrapolate)
 
 
-__all__ = ["MODELS", "SAVITSKY_BROWN", "SAVITSKY_BROWN_EXTRAPOLATED", "SAVITSKY_BROWN_RANGE", "AddedResistanceTable",
-           "check_model", "model_table", "range_parameters", "resolve", "savitsky_brown", "savitsky_brown_table",
-           "savitsky_trim_deg"]
+__all__ = ["MODELS", "NONE", "SAVITSKY_BROWN", "SAVITSKY_BROWN_EXTRAPOLATED", "SAVITSKY_BROWN_RANGE",
+           "AddedResistanceTable", "check_model", "model_table", "range_parameters", "resolve", "savitsky_brown",
+           "savitsky_brown_table", "savitsky_trim_deg"]

@@ -278,9 +278,10 @@ def _convergence_run(hs: float, tp: float, n_strips: int, substep_s: float, inte
     from .seaway import IrregularSea
     from .simulation import irregular_sea_statistics
 
+    # towed: the empirical added resistance would change the tow force alone; off, as in the records
     return irregular_sea_statistics(patrol_10m(), CONVERGENCE_SPEED_MPS, IrregularSea("jonswap", hs, tp),
                                     duration_s=duration_s, seed=seed, n_strips=n_strips, substep_s=substep_s,
-                                    integrator=integrator)
+                                    integrator=integrator, added_resistance="none")
 
 
 @functools.lru_cache(maxsize=8)
@@ -322,6 +323,17 @@ def discretisation_convergence(cases=(30, 20, 15), *, seas=CONVERGENCE_SEAS, dur
                          "max_abs_percent": max(abs(v) for v in diffs.values()),
                          **{f"reference_{k}": reference[k] for k in CONVERGENCE_METRICS}})
     return rows
+
+
+def model_convergence(model: str, duration_s: float = 200.0) -> list[dict]:
+    """The convergence rows ``planing-env validate`` records for a model version: the env's strip count at
+    its substep with the model's integrator (RK3 in v2) against the 80-strip, Courant-0.125 reference
+    (:func:`discretisation_convergence`; the issue's criterion: within 1%)."""
+    from .envs.config import LATEST_VERSION, config_for_version
+    from .models import model_version
+
+    return discretisation_convergence((config_for_version(LATEST_VERSION).n_strips,), duration_s=duration_s,
+                                      integrator=model_version(model).integrator)
 
 
 class _TimedCalls:

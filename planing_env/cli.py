@@ -196,8 +196,6 @@ def cmd_rao(args):
 
 
 def _model_arguments(args) -> dict:  # --model and --added-resistance ('none': the model without it)
-    if args.added_resistance == "none":
-        return {"integrator": model_version(args.model).integrator}
     return {"added_resistance": args.added_resistance, "model": args.model}
 
 
@@ -239,9 +237,11 @@ def cmd_speed_loss(args):  # its options and work: planing_env.speed_loss
 
 
 def cmd_validate(args):
+    from .benchmark import model_convergence  # the env discretisation's 1% criterion with the model's integrator
     from .validation import run_validation
 
-    report = run_validation(args.out, plots=not args.no_plots, quick=args.quick)
+    report = run_validation(args.out, plots=not args.no_plots, quick=args.quick, model=args.model,
+                            convergence=None if args.quick else model_convergence(args.model))
     text = report.text()
     payload = report.as_dict()
     if args.seaway:
@@ -249,14 +249,14 @@ def cmd_validate(args):
 
         from .validation_seas import seaway_comparison, seaway_comparison_text
 
-        rows = seaway_comparison(duration_s=args.seaway_duration)
+        rows = seaway_comparison(duration_s=args.seaway_duration, model=args.model)
         table = seaway_comparison_text(rows)
         Path(args.out, "seaway_comparison.md").write_text(table + "\n")
         payload["seaway_comparison"] = rows
         text += "\n\nIrregular head seas against Savitsky & Brown (1976), through openplaning:\n\n" + table
         from .validation_seas import severe_seas, severe_seas_text
 
-        severe = severe_seas(duration_s=args.severe_duration)
+        severe = severe_seas(duration_s=args.severe_duration, model=args.model)
         severe_table = severe_seas_text(severe)
         Path(args.out, "severe_seas.md").write_text(severe_table + "\n")
         payload["severe_seas"] = severe
@@ -266,7 +266,7 @@ def cmd_validate(args):
 
         from .validation_buoyancy import buoyancy_direction_comparison, buoyancy_direction_text
 
-        study = buoyancy_direction_comparison()
+        study = buoyancy_direction_comparison(model=args.model)
         table = buoyancy_direction_text(study)
         Path(args.out, "buoyancy_direction.md").write_text(table + "\n")
         payload["buoyancy_direction"] = study
@@ -525,6 +525,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_speed_loss)
 
     p = sub.add_parser("validate", help="fidelity report: the model against Fridsma, Zarnick and Savitsky")
+    add_model_argument(p)  # the model version every table runs, recorded in the payload ("model")
     p.add_argument("--out", default="validation_report", help="folder for the report and plots")
     p.add_argument("--no-plots", action="store_true")
     p.add_argument("--quick", action="store_true", help="fewer points (for tests)")

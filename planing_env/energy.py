@@ -221,7 +221,9 @@ def audit(
 ) -> EnergyAudit:
     """Simulate a record (waves evaluated exactly, one substep per sample) and audit its energy.
 
-    Arguments as :func:`planing_env.simulation.simulate`.
+    Arguments as :func:`planing_env.simulation.simulate`, without a model version: the audit integrates
+    with RK4 and applies the empirical added resistance only if ``added_resistance`` asks for it (None
+    or ``"none"``: off; it books it as its own group when on).
     """
     from .added_resistance import resolve
     from .simulation import _components, simulate
@@ -234,7 +236,7 @@ def audit(
     hist = simulate(hull, components, duration_s=duration_s, speed_mps=speed_mps, towed=towed,
                     coefficients=coefficients, actuators=actuators, n_strips=n_strips, substep_s=h,
                     control_dt_s=h, command=command, initial_state=first, exact_waves=True,
-                    added_resistance=table)
+                    added_resistance=table, model=None)  # RK4 and the table above alone: no model's defaults
     packed = pack(hull, coefficients, actuators, n_strips=n_strips,
                       towed_speed_mps=speed_mps if towed else None, added_resistance=table)
     states = np.vstack([first, hist.states])

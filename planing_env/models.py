@@ -1,11 +1,15 @@
-"""The model versions the faces name: ``planing-env ... --model v1``, ``simulate(model="v1")``, ``validate``.
+"""The model versions the faces name: ``planing-env ... --model v1``, ``simulate(model="v1")``,
+``planing-env validate --model v1``.
 
 A model version is what an env version changes in the dynamics, applied to the simulation API's own
 arguments: the substep integrator and the empirical added resistance in irregular seas (the hull, the
 coefficient set and the actuators stay the caller's). ``v1`` is the ``PlaningHull-v1`` model (RK4, the
 strip theory alone); ``v2`` the ``PlaningHull-v2`` model (RK3; Savitsky & Brown's added resistance,
-extrapolated above H1/3 = 0.7 b, in irregular seas). The env configurations take theirs from here
-(:func:`planing_env.envs.config.config_for_version`).
+extrapolated above H1/3 = 0.7 b, in irregular seas). Every face defaults to the newest,
+:data:`LATEST_MODEL`: the simulation API (``simulate``, ``regular_wave_response``,
+``irregular_sea_statistics``; ``model=None`` there means their explicit arguments alone, RK4 and no
+added resistance), the CLI's ``rao`` and ``irregular``, and ``validate`` (whose payload records it). The
+env configurations take theirs from here (:func:`planing_env.envs.config.config_for_version`).
 """
 
 from __future__ import annotations
@@ -39,6 +43,15 @@ def model_version(name) -> ModelVersion:
     if not isinstance(name, str) or name not in MODEL_VERSIONS:
         raise ValueError(f"model = {name!r} is not valid; choose one of {MODEL_NAMES}")
     return MODEL_VERSIONS[name]
+
+
+def model_label(name) -> str:
+    """What a report says of the model it ran: ``"model v2 (RK3, Savitsky & Brown's added resistance in
+    irregular seas)"``."""
+    version = model_version(name)
+    extra = ("Savitsky & Brown's added resistance in irregular seas" if version.added_resistance
+             else "the strip theory alone")
+    return f"model {version.name} ({version.integrator.upper()}, {extra})"
 
 
 def add_model_argument(parser) -> None:

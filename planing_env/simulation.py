@@ -40,6 +40,7 @@ from .layout import (
     STATUS_OK,
     pack,
 )
+from .models import LATEST_MODEL
 from .seaway import WC_OMEGA, WC_WAVENUMBER, CalmWater, IrregularSea, RegularWave
 from .units import GRAVITY
 from .wavefield import DIRECT_COMPONENTS
@@ -132,7 +133,7 @@ def simulate(
     exact_waves: bool = False,
     added_resistance=None,
     integrator: str | None = None,
-    model: str | None = None,
+    model: str | None = LATEST_MODEL,
 ) -> TimeHistory:
     """Simulate one hull in a seaway and return its time history.
 
@@ -155,21 +156,25 @@ def simulate(
         rng: Generator or seed for an irregular sea.
         exact_waves: evaluate every wave component at every node and RK stage instead of on the
             moving grid (slower; the energy audit re-evaluates the record this way).
-        added_resistance: an empirical mean added resistance in waves, opt-in (docs/physics.md §5): None
-            (default, the strip theory alone), a model name of
-            :data:`planing_env.added_resistance.MODELS` (``"savitsky-brown"``: Savitsky & Brown's 1976
-            regression for the ``IrregularSea``'s H1/3; nothing in calm water), or an
-            :class:`~planing_env.added_resistance.AddedResistanceTable`. The force −R_AW(ẋ) acts along
-            −X through the CG: a towed hull's tow force grows by R_AW, a free one slows down. A model's
-            range is checked at the towing speed; a free hull above V/√L 6 keeps the V/√L 6 value.
+        added_resistance: an empirical mean added resistance in waves (docs/physics.md §5): None (default)
+            the ``model``'s (``v2``: ``"savitsky-brown-extrapolated"`` in an ``IrregularSea``; ``v1`` and
+            ``model=None``: none); ``"none"`` (:data:`planing_env.added_resistance.NONE`): none, whatever
+            the model's; a model name of :data:`planing_env.added_resistance.MODELS`
+            (``"savitsky-brown"``: Savitsky & Brown's 1976 regression for the ``IrregularSea``'s H1/3;
+            nothing in calm water); or an :class:`~planing_env.added_resistance.AddedResistanceTable`. The
+            force −R_AW(ẋ) acts along −X through the CG: a towed hull's tow force grows by R_AW (its
+            motions are unchanged), a free one slows down. A model's range is checked at the towing speed;
+            a free hull above V/√L 6 keeps the V/√L 6 value.
         integrator: the substep's method, ``"rk4"`` or ``"rk3"`` (:data:`planing_env.layout.INTEGRATORS`);
-            None: the model's, RK4 without one.
-        model: a model version of :data:`planing_env.models.MODEL_NAMES` (``"v2"``: the ``PlaningHull-v2``
-            dynamics, RK3 and Savitsky & Brown's added resistance, extrapolated above H1/3 = 0.7 b, in an
-            ``IrregularSea``; ``"v1"``: RK4, the strip theory alone); it supplies ``integrator`` and
-            ``added_resistance`` where they are None. None (default): those two arguments alone, i.e. the
-            ``v1`` dynamics (kept so that the API's records reproduce; the CLI and ``validate`` default to
-            the newest model).
+            None: the model's (RK4 with ``model=None``).
+        model: a model version of :data:`planing_env.models.MODEL_NAMES`, default the newest
+            (:data:`~planing_env.models.LATEST_MODEL`, ``"v2"``: the ``PlaningHull-v2`` dynamics, RK3 and
+            Savitsky & Brown's added resistance, extrapolated above H1/3 = 0.7 b, in an ``IrregularSea``);
+            ``"v1"``: the ``PlaningHull-v1`` dynamics, RK4 and the strip theory alone (the records of
+            planing-env 0.2 reproduce with it). It supplies ``integrator`` and ``added_resistance`` where
+            they are None; an explicit one overrides the model's (``integrator="rk4"``, or
+            ``added_resistance="none"`` for v2's integrator without the empirical term). None: the two
+            arguments alone (RK4 and no added resistance where they are None, i.e. ``v1``'s).
     """
     validity.check_range("duration_s", duration_s, 0.0, math.inf, low_open=True, unit=" s")
     validity.check_strips(n_strips)
@@ -251,7 +256,10 @@ def simulate(
 
 def model_arguments(model, seaway, integrator, added_resistance) -> tuple[str, object]:
     """(integrator, added_resistance) of a model version for a seaway: each from the model where the caller
-    left it None (the added resistance only in an ``IrregularSea``); RK4 and none without a model."""
+    left it None (the added resistance only in an ``IrregularSea``); RK4 and none without a model;
+    ``added_resistance="none"`` gives None whatever the model."""
+    from .added_resistance import NONE
+
     if model is not None:
         from .models import model_version
 
@@ -260,7 +268,7 @@ def model_arguments(model, seaway, integrator, added_resistance) -> tuple[str, o
             integrator = version.integrator
         if added_resistance is None and isinstance(seaway, IrregularSea):
             added_resistance = version.added_resistance
-    return ("rk4" if integrator is None else integrator), added_resistance
+    return ("rk4" if integrator is None else integrator), (None if added_resistance == NONE else added_resistance)
 
 
 def _components(seaway, rng, speed_mps):
@@ -324,15 +332,15 @@ def regular_wave_response(
     transient_cycles: int = 25,
     measured_cycles: int = 20,
     integrator: str | None = None,
-    model: str | None = None,
+    model: str | None = LATEST_MODEL,
 ) -> list[ResponsePoint]:
     """Towed responses in regular head waves (Fridsma's experiment), one point per wavelength.
 
     Each run starts from the calm-water equilibrium, discards ``transient_cycles`` encounter periods
     (and at least 20 √(L/g) s), then averages over ``measured_cycles`` (≥ 10) encounter periods: heave
     double amplitude and pitch amplitude as the mean per-cycle range, accelerations as the mean of the
-    per-cycle upward peak. ``integrator`` and ``model`` as in :func:`simulate` (a regular wave has no
-    added resistance).
+    per-cycle upward peak. ``integrator`` and ``model`` as in :func:`simulate` (default the newest model;
+    a regular wave has no added resistance, so a model supplies its integrator alone).
     """
     validity.check_range("measured_cycles", measured_cycles, 10, 10**6, integer=True)
     validity.check_range("transient_cycles", transient_cycles, 0, 10**6, integer=True)
@@ -458,15 +466,16 @@ def irregular_sea_statistics(
     peak_definition: str = "env",
     rejection_g: float | None = None,
     integrator: str | None = None,
-    model: str | None = None,
+    model: str | None = LATEST_MODEL,
 ) -> dict:
     """Run a hull in an irregular head sea and return :func:`seakeeping_statistics` of the record.
 
     ``duration_s`` is the recorded time after a transient (default 20 √(L/g) s) that is simulated
     first and discarded. The sea is drawn from ``numpy.random.default_rng(seed)``. ``added_resistance``
     as in :func:`simulate`; with it the statistics add ``added_resistance_N``, the table's R_AW at
-    ``speed_mps``, and, towed, the record's ``mean_tow_force_N``. ``substep_s``, ``integrator`` and
-    ``model`` as in :func:`simulate`. ``panel_width_m`` adds the bottom pressure averaged over a plate panel
+    ``speed_mps``, and, towed, the record's ``mean_tow_force_N`` (with the default model ``v2`` it is on;
+    ``added_resistance="none"`` turns it off). ``substep_s``, ``integrator`` and ``model`` as in
+    :func:`simulate`. ``panel_width_m`` adds the bottom pressure averaged over a plate panel
     of that width at mid-girth (:func:`planing_env.gauge.bottom_panel_pressure`, post-processing):
     ``p_panel_max_kpa`` and ``p_panel_a1_10_kpa`` beside the point values ``p_max_kpa`` and ``p_a1_10_kpa``.
     ``peak_definition`` and ``rejection_g`` as in :func:`seakeeping_statistics`.
@@ -498,7 +507,7 @@ def irregular_sea_statistics(
         stats["p_panel_a1_10_kpa"] = float(peak_statistics(slams.peaks_g)["a1_10"] / 1e3)
         stats["panel_width_m"] = float(panel_width_m)
     table = hist.extra.get("added_resistance")
-    if table is not None or added_resistance is not None:
+    if table is not None or added_resistance not in (None, "none"):
         stats["added_resistance_N"] = table(speed_mps) if table is not None else 0.0  # the kernel's value
         if towed:
             stats["mean_tow_force_N"] = float(hist.after(transient_s).diagnostic("tow_force_N").mean())

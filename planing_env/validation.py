@@ -3,6 +3,8 @@ Savitsky's (1964) method (through the ``openplaning`` package).
 
 ``planing-env validate`` (or :func:`run_validation`) computes every comparison and writes a folder with
 ``report.md``, ``report.json`` and PNG plots. The tests assert the same numbers with stated tolerances.
+Every comparison runs the model version under validation (``--model``, default the newest,
+:data:`planing_env.models.LATEST_MODEL`), which the report records.
 """
 
 from __future__ import annotations
@@ -21,6 +23,7 @@ from ._version import __version__
 from .equilibrium import calm_water_equilibrium
 from .hull import Hull, fridsma
 from .hydrodynamics import ZARNICK
+from .models import LATEST_MODEL, model_label, model_version
 from .simulation import regular_wave_response
 
 FRIDSMA_FILE = "fridsma1969_20deg_vl4.json"
@@ -49,15 +52,16 @@ def fridsma_case() -> tuple[Hull, float, float, dict]:
 
 
 def response_comparison(n_strips: int = 40, substep_s: float | None = None, hull: Hull | None = None,
-                        coefficients=ZARNICK) -> list[dict]:
-    """Our regular-wave responses beside Fridsma's measurements and Zarnick's computation."""
+                        coefficients=ZARNICK, model: str = LATEST_MODEL) -> list[dict]:
+    """Our regular-wave responses beside Fridsma's measurements and Zarnick's computation, on the model
+    version ``model`` (in a regular wave its integrator)."""
     base, speed, height, data = fridsma_case()
     hull = hull or base
     measured = {row[0]: row for row in data["fridsma_measured"]}
     zarnick = {row[0]: row for row in data["zarnick_computed"]}
     ratios = sorted(set(measured) | set(zarnick))
     points = regular_wave_response(hull, speed, height, ratios, coefficients=coefficients, n_strips=n_strips,
-                                   substep_s=substep_s)
+                                   substep_s=substep_s, model=model)
     rows = []
     for p in points:
         r = p.wavelength_over_length
@@ -125,7 +129,9 @@ def savitsky_condition(hull: Hull, speed_mps: float, tab_chord_m: float = 0.0, t
 
 def calm_water_comparison(lcg_from_stem: float = 0.59, ratios=CALM_WATER_SPEED_LENGTH_RATIOS,
                           n_strips: int = 40, coefficients=ZARNICK) -> list[dict]:
-    """Calm-water trim and resistance against Savitsky (openplaning) and, at V/√L = 4, Fridsma."""
+    """Calm-water trim and resistance against Savitsky (openplaning) and, at V/√L = 4, Fridsma. A static
+    equilibrium: the same under every model version (they differ in the integrator and the added
+    resistance in waves)."""
     hull = fridsma(20.0, lcg_from_stem)
     data = fridsma_data()
     rows = []
@@ -169,29 +175,33 @@ def _buoyancy_share(hull: Hull, speed: float, eq, n_strips: int, coefficients=ZA
     return float(evaluate(packed, eq.state)["buoyancy_N"] / hull.displacement_N)
 
 
-def model_checks(n_strips: int = 40) -> dict:
-    """The checks the README quotes beside the fidelity tables, computed: the resonant pitch ratio that
-    pins the 2Uθ̇ terms (Fridsma 20°, LCG 0.62 L from the stem, V/√L = 6, λ/L = 4, H/b = 0.111; 2.2
-    expected, 4.1 with one term dropped) and the convergence of the V/√L = 4 responses (λ/L = 2 and 4) in
-    strips (2× the strips) and in the substep (a quarter of it, Courant 0.125)."""
+def model_checks(n_strips: int = 40, model: str = LATEST_MODEL) -> dict:
+    """The checks the README quotes beside the fidelity tables, computed on the model version ``model``:
+    the resonant pitch ratio that pins the 2Uθ̇ terms (Fridsma 20°, LCG 0.62 L from the stem, V/√L = 6,
+    λ/L = 4, H/b = 0.111; 2.2 expected, 4.1 with one term dropped) and the convergence of the V/√L = 4
+    responses (λ/L = 2 and 4) in strips (2× the strips) and in the substep (a quarter of it, Courant
+    0.125). The convergence criterion of the env's discretisation (within 1%) joins them under
+    ``"convergence"`` through :func:`run_validation`."""
     from .equilibrium import default_substep
 
+    integrator = model_version(model).integrator
     hull, speed, height, _ = fridsma_case()
     aft = fridsma(20.0, 0.62)
     resonant = regular_wave_response(aft, aft.speed_from_speed_length_ratio(6.0), 0.111 * aft.beam_m, [4.0],
-                                     coefficients=ZARNICK, n_strips=n_strips)[0]
+                                     coefficients=ZARNICK, n_strips=n_strips, model=model)[0]
     ratios = [2.0, 4.0]
-    base = regular_wave_response(hull, speed, height, ratios, coefficients=ZARNICK, n_strips=n_strips)
-    fine = regular_wave_response(hull, speed, height, ratios, coefficients=ZARNICK, n_strips=2 * n_strips)
+    base = regular_wave_response(hull, speed, height, ratios, coefficients=ZARNICK, n_strips=n_strips, model=model)
+    fine = regular_wave_response(hull, speed, height, ratios, coefficients=ZARNICK, n_strips=2 * n_strips,
+                                 model=model)
     short = regular_wave_response(hull, speed, height, ratios, coefficients=ZARNICK, n_strips=n_strips,
-                                  substep_s=0.25 * default_substep(hull, n_strips, speed))
+                                  substep_s=0.25 * default_substep(hull, n_strips, speed), model=model)
 
     def change(other):
         return max(max(abs(a.heave_ratio - b.heave_ratio), abs(a.pitch_ratio - b.pitch_ratio))
                    for a, b in zip(base, other))
 
-    return {"resonant_pitch_ratio": resonant.pitch_ratio, "strips": n_strips,
-            "max_change_doubling_strips": change(fine), "max_change_quarter_substep": change(short)}
+    return {"model": model, "integrator": integrator, "resonant_pitch_ratio": resonant.pitch_ratio,
+            "strips": n_strips, "max_change_doubling_strips": change(fine), "max_change_quarter_substep": change(short)}
 
 
 def _openplaning_version() -> str | None:
@@ -234,12 +244,14 @@ class ValidationReport:
     checks: dict = field(default_factory=dict)
     files: list[str] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
+    model: str = LATEST_MODEL  # the model version every comparison ran (planing_env.models)
 
     def as_dict(self) -> dict:
         return {
             "planing_env_version": __version__,
             "date": date.today().isoformat(),
             "openplaning_version": _openplaning_version(),
+            "model": self.model,
             "responses": self.responses,
             "calm_water": self.calm_water,
             "checks": self.checks,
@@ -250,6 +262,8 @@ class ValidationReport:
     def text(self) -> str:
         f = _cell
         lines = [
+            f"Fidelity report, {model_label(self.model)}.",
+            "",
             "Regular head waves: Fridsma 20°, L/b = 5, C_Δ = 0.608, LCG 0.59 L from the stem, V/√L = 4, "
             "H/b = 0.111; prismatic bow, Zarnick's coefficients",
             "",
@@ -280,20 +294,27 @@ class ValidationReport:
 
 
 def run_validation(
-    out_dir: str | Path = "validation_report", *, plots: bool = True, quick: bool = False
+    out_dir: str | Path = "validation_report", *, plots: bool = True, quick: bool = False,
+    model: str = LATEST_MODEL, convergence: list[dict] | None = None,
 ) -> ValidationReport:
-    """Compute the fidelity report and write it (Markdown, JSON, PNG plots) to ``out_dir``."""
+    """Compute the fidelity report of the model version ``model`` (default the newest) and write it
+    (Markdown, JSON, PNG plots) to ``out_dir``. ``convergence``: the env discretisation's convergence
+    rows with the model's integrator (:func:`planing_env.benchmark.model_convergence`, which the command
+    line computes: the env's strips and substep live above this layer), recorded with the model checks."""
+    model_version(model)  # a bad name fails before any work
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    responses = response_comparison()
+    responses = response_comparison(model=model)
     ratios = (3.0, 4.0, 6.0) if quick else CALM_WATER_SPEED_LENGTH_RATIOS
     calm = calm_water_comparison(ratios=ratios)
-    report = ValidationReport(responses, calm, checks={} if quick else model_checks())
+    report = ValidationReport(responses, calm, checks={} if quick else model_checks(model=model), model=model)
+    if report.checks and convergence:
+        report.checks["convergence"] = convergence
     if calm and calm[0].get("savitsky_trim_deg") is None:
         report.notes.append("openplaning is not installed: no Savitsky comparison (pip install openplaning==0.4.9)")
     if plots:
         try:
-            report.files += _plots(out, responses)
+            report.files += _plots(out, responses, model)
         except ImportError:
             report.notes.append("matplotlib is not installed: no plots (pip install planing-env[plot])")
     (out / "report.md").write_text(report.text() + "\n")
@@ -302,7 +323,7 @@ def run_validation(
     return report
 
 
-def _plots(out: Path, responses: list[dict]) -> list[str]:
+def _plots(out: Path, responses: list[dict], model: str = LATEST_MODEL) -> list[str]:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -331,7 +352,7 @@ def _plots(out: Path, responses: list[dict]) -> list[str]:
     ax.set_ylabel("mean upward acceleration peak (g)")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
-    fig.suptitle("Fridsma 20°, V/√L = 4, H/b = 0.111 (prismatic bow, Zarnick's coefficients)")
+    fig.suptitle(f"Fridsma 20°, V/√L = 4, H/b = 0.111 (prismatic bow, Zarnick's coefficients; model {model})")
     fig.tight_layout()
     fig.savefig(out / "response_vs_wavelength.png", dpi=110)
     plt.close(fig)
@@ -340,7 +361,7 @@ def _plots(out: Path, responses: list[dict]) -> list[str]:
     hull, speed, height, _ = fridsma_case()
     wave = RegularWave(height, 2.0 * hull.length_m)
     te = 2 * math.pi / (wave.omega_rad_s + wave.wavenumber_rad_m * speed)
-    hist = simulate(hull, wave, duration_s=30 * te, speed_mps=speed, towed=True)
+    hist = simulate(hull, wave, duration_s=30 * te, speed_mps=speed, towed=True, model=model)
     m = hist.time_s > 27 * te
     t = hist.time_s[m] - hist.time_s[m][0]
     fig, axes = plt.subplots(3, 1, figsize=(8, 7), sharex=True)
@@ -355,7 +376,7 @@ def _plots(out: Path, responses: list[dict]) -> list[str]:
     axes[2].legend()
     for ax in axes:
         ax.grid(alpha=0.3)
-    fig.suptitle(f"Fridsma 20°, V/√L = 4, λ/L = 2: three encounters (T_e = {te:.3f} s)")
+    fig.suptitle(f"Fridsma 20°, V/√L = 4, λ/L = 2: three encounters (T_e = {te:.3f} s; model {model})")
     fig.tight_layout()
     fig.savefig(out / "time_history_lambda2.png", dpi=110)
     plt.close(fig)

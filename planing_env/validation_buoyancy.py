@@ -15,6 +15,7 @@ from .equilibrium import calm_water_equilibrium
 from .hull import fridsma
 from .hydrodynamics import ZARNICK, Coefficients
 from .layout import STATUS_OK
+from .models import LATEST_MODEL
 from .seaway import IrregularSea
 from .simulation import simulate
 from .units import GRAVITY
@@ -47,7 +48,8 @@ def fridsma_mean_errors(responses: list[dict]) -> dict:
 
 
 def buoyancy_direction_comparison(variants=BUOYANCY_VARIANTS, *, ratios=BUOYANCY_RATIOS, seeds=(0, 1, 2),
-                                  duration_s: float = 100.0, audit_s: float = 12.0, n_strips: int = 40) -> dict:
+                                  duration_s: float = 100.0, audit_s: float = 12.0, n_strips: int = 40,
+                                  model: str = LATEST_MODEL) -> dict:
     """Each buoyancy variant on the Fridsma 20° model, measured against the criteria of ``BUOYANCY_CRITERIA``.
 
     Per variant (a name and its Coefficients): the calm-water rows of :func:`calm_water_comparison` (LCG
@@ -57,15 +59,17 @@ def buoyancy_direction_comparison(variants=BUOYANCY_VARIANTS, *, ratios=BUOYANCY
     strip theory's own mean added resistance in the severe irregular sea (V/√L 4, H1/3 = 0.667 b, LCG
     0.592 L, Pierson–Moskowitz T_p = 15.63 √(H1/3/g), towed): mean tow force over ``duration_s`` per seed
     after a transient of 20 √(L/g), less the calm resistance, over W; and an energy audit of ``audit_s``
-    in the rough tank sea (V/√L 6, H1/3 = 0.444 b, LCG 0.64 L, 30 components, seed 0).
-    Returns {"criteria", "variants": [...], "verdicts": {name: {criterion: (value, passed)}}}.
+    in the rough tank sea (V/√L 6, H1/3 = 0.444 b, LCG 0.64 L, 30 components, seed 0). The responses and
+    the irregular runs take the integrator of the model version ``model``, never its empirical added
+    resistance (the R_AW judged is the strip theory's own); the audit is RK4.
+    Returns {"model", "criteria", "variants": [...], "verdicts": {name: {criterion: (value, passed)}}}.
     """
     out = []
     for name, coefficients in variants:
         calm = calm_water_comparison(ratios=ratios, n_strips=n_strips, coefficients=coefficients)
         for row in calm:
             row["buoyancy_drag_hand_over_weight"] = row["buoyancy_share"] * math.tan(math.radians(row["trim_deg"]))
-        responses = response_comparison(n_strips=n_strips, coefficients=coefficients)
+        responses = response_comparison(n_strips=n_strips, coefficients=coefficients, model=model)
         vl, hs_b, lcg = SEVERE_CONDITIONS[1]
         hull, speed, hs, tp, weight = _severe_condition(vl, hs_b, lcg)
         calm_r = calm_water_equilibrium(hull, speed, coefficients, n_strips=n_strips).resistance_N
@@ -73,7 +77,8 @@ def buoyancy_direction_comparison(variants=BUOYANCY_VARIANTS, *, ratios=BUOYANCY
         added = []
         for seed in seeds:
             hist = simulate(hull, IrregularSea("pm", hs, tp), duration_s=duration_s + transient, speed_mps=speed,
-                            towed=True, coefficients=coefficients, n_strips=n_strips, rng=seed)
+                            towed=True, coefficients=coefficients, n_strips=n_strips, rng=seed, model=model,
+                            added_resistance="none")  # the strip theory's own R_AW, not the empirical term
             keep = hist.control_time_s >= transient
             added.append({"seed": seed, "ok": hist.status == STATUS_OK,
                           "added_resistance_over_weight":
@@ -101,7 +106,7 @@ def buoyancy_direction_comparison(variants=BUOYANCY_VARIANTS, *, ratios=BUOYANCY
                              "min_dissipation_W": float(audit.dissipation_W.min()),
                              "buoyancy_work_J": audit.work_J["buoyancy"]},
         })
-    return {"criteria": dict(BUOYANCY_CRITERIA), "variants": out, "verdicts": _buoyancy_verdicts(out)}
+    return {"model": model, "criteria": dict(BUOYANCY_CRITERIA), "variants": out, "verdicts": _buoyancy_verdicts(out)}
 
 
 def _buoyancy_verdicts(variants: list[dict]) -> dict:
@@ -140,7 +145,7 @@ def buoyancy_direction_text(result: dict) -> str:
     variants = result["variants"]
     names = [v["name"] for v in variants]
     lines = ["Buoyancy direction: Fridsma 20°, towed, LCG 0.59 L; calm water against Savitsky (openplaning) and "
-             "Fridsma's 0.158 W at V/√L 4",
+             f"Fridsma's 0.158 W at V/√L 4; model {result.get('model', 'v1')}'s integrator, the strip theory alone",
              "",
              "| V/√L | Savitsky trim (°) | R/W | "
              + " | ".join(f"{n}: trim (°), R/W, vs Savitsky" for n in names) + " |",

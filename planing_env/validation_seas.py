@@ -1,9 +1,10 @@
 """The fidelity tables in irregular head seas: the model against Savitsky & Brown's (1976) impact
 accelerations and added resistance, and Fridsma's (1971) severe towing-tank seas.
 
-``planing-env validate --seaway`` and ``--severe`` compute them (:func:`seaway_comparison`,
-:func:`severe_seas`); :func:`energy_method_added_resistance` and :func:`wave_radiation_estimate` are the
-diagnostics of docs/physics.md §6. The regular-wave and calm-water tables are :mod:`planing_env.validation`.
+``planing-env validate --seaway`` computes them (:func:`seaway_comparison`, :func:`severe_seas`) on the
+model version under validation (``--model``, default the newest); :func:`energy_method_added_resistance`
+and :func:`wave_radiation_estimate` are the diagnostics of docs/physics.md §6 (RK4, the strip theory
+alone, as there). The regular-wave and calm-water tables are :mod:`planing_env.validation`.
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ from .equilibrium import calm_water_equilibrium
 from .hull import Hull, fridsma
 from .hydrodynamics import KIN_ETA, KIN_WZ, N_KIN, NODE_KEEL_SLOPE, NODE_KEEL_ZETA, NODE_XI, RELEASE_0_1, ZARNICK
 from .layout import S_PITCH, S_Q, S_U, S_W, S_X, S_Z, STATUS_OK, pack
+from .models import LATEST_MODEL, model_label, model_version
 from .seaway import WC_AMPLITUDE, WC_OMEGA, WC_WAVENUMBER, IrregularSea
 from .simulation import _components, impact_lowpass_hz, seakeeping_statistics, simulate
 from .units import GRAVITY
@@ -62,16 +64,18 @@ def savitsky_brown_accelerations(hull: Hull, speed_mps: float, hs_m: float, trim
     return {"savitsky_trim_deg": savitsky_trim, "trim_deg": float(boat.tau), "cg_g": n_cg, "bow_g": n_bow}
 
 
-def _towed_irregular_run(hull: Hull, speed_mps: float, sea, duration_s: float, seed: int, n_strips: int) -> dict:
-    """:func:`planing_env.simulation.irregular_sea_statistics` (towed, Zarnick's coefficients), plus the
-    record's minimum trim and the fraction of control steps with the deck under water.
+def _towed_irregular_run(hull: Hull, speed_mps: float, sea, duration_s: float, seed: int, n_strips: int,
+                         model: str = LATEST_MODEL) -> dict:
+    """:func:`planing_env.simulation.irregular_sea_statistics` (towed, Zarnick's coefficients, the model
+    version ``model``), plus the record's minimum trim and the fraction of control steps with the deck
+    under water.
 
     The same calls in the same order as irregular_sea_statistics, so the statistics are identical (a
     test checks it); a run the kernel stopped returns ``{"status": message}``.
     """
     transient = 20.0 * math.sqrt(hull.length_m / GRAVITY)
     hist = simulate(hull, sea, duration_s=duration_s + transient, speed_mps=speed_mps, towed=True,
-                    coefficients=ZARNICK, n_strips=n_strips, rng=seed)
+                    coefficients=ZARNICK, n_strips=n_strips, rng=seed, model=model)
     if hist.status != STATUS_OK:
         return {"status": f"stopped at t = {hist.time_s[-1]:.1f} s: {hist.message}"}
     stats = seakeeping_statistics(hist, transient_s=transient, hull=hull)
@@ -87,7 +91,8 @@ def _towed_irregular_run(hull: Hull, speed_mps: float, sea, duration_s: float, s
 
 
 def seaway_comparison(conditions=SEAWAY_CONDITIONS, duration_s: float = 200.0, seed: int = 0, *,
-                      lcg_from_stem: float = 0.59, bows=("prismatic", "faired"), n_strips: int = 40) -> list[dict]:
+                      lcg_from_stem: float = 0.59, bows=("prismatic", "faired"), n_strips: int = 40,
+                      model: str = LATEST_MODEL) -> list[dict]:
     """Our A1/10 impact accelerations in irregular head seas beside Savitsky & Brown (1976).
 
     The Fridsma 20° model (``fridsma(20, lcg_from_stem, bow=...)``) is towed at V/√L in a
@@ -103,7 +108,9 @@ def seaway_comparison(conditions=SEAWAY_CONDITIONS, duration_s: float = 200.0, s
     (``outside_range_savitsky_trim``, ``outside_range_our_trim``) and the run's wall time. A run the
     kernel stopped has ``status`` ≠ "ok" and no statistics. This is a report, not a check: S&B's own
     scatter is about ±25 %. The default (9 conditions × 2 bows × 200 s) takes about 2.5 min on one
-    core; the small-H1/3 seas cost most (their short waves set the substep).
+    core; the small-H1/3 seas cost most (their short waves set the substep). ``model``: the model
+    version (its integrator; a towed hull's motions are the same with and without v2's empirical added
+    resistance, which changes the tow force alone), recorded in each row.
     """
     if not (math.isfinite(duration_s) and duration_s > 0):
         raise ValueError(f"duration_s = {duration_s!r} must be a positive time in s")
@@ -120,8 +127,9 @@ def seaway_comparison(conditions=SEAWAY_CONDITIONS, duration_s: float = 200.0, s
                 except RuntimeError:
                     calm[vl] = None
             start = time.perf_counter()
-            stats = _towed_irregular_run(hull, speed, IrregularSea("pm", hs), duration_s, seed, n_strips)
+            stats = _towed_irregular_run(hull, speed, IrregularSea("pm", hs), duration_s, seed, n_strips, model)
             row = {
+                "model": model,
                 "bow": bow,
                 "hull": hull.name,
                 "lcg_from_stem": lcg_from_stem,
@@ -175,7 +183,8 @@ def seaway_comparison_text(rows: list[dict]) -> str:
     lines = [
         f"Irregular head seas: Fridsma 20°, L/b = 5, C_Δ = 0.608, LCG {r0['lcg_from_stem']:g} L from the stem, "
         f"towed; Pierson–Moskowitz, fully developed T_p; {r0['duration_s']:.0f} s of record per condition "
-        f"(model scale), seed {r0['seed']}; Zarnick's coefficients. A1/10 = average of the 1/10 highest "
+        f"(model scale), seed {r0['seed']}; Zarnick's coefficients, {model_label(r0.get('model', 'v1'))}. "
+        "A1/10 = average of the 1/10 highest "
         "impact peaks (g above the static 1 g), ours against Savitsky & Brown (1976) through openplaning "
         "0.4.9, once at Savitsky's calm-water trim τ_S (as get_seaway_behavior() applies it) and once at "
         "our mean trim in the waves τ_w.",
@@ -235,7 +244,7 @@ def _severe_condition(vl: float, hs_b: float, lcg: float):
 
 
 def severe_seas(conditions=SEVERE_CONDITIONS, *, duration_s: float = 300.0, seeds=(0, 1, 2),
-                audit_s: float = 10.0, n_strips: int = 40) -> list[dict]:
+                audit_s: float = 10.0, n_strips: int = 40, model: str = LATEST_MODEL) -> list[dict]:
     """Survival, launches and energy balance of the towed Fridsma 20° model in the severe towing-tank seas.
 
     Each condition runs under Zarnick's exit rule (the default) and the first release's clipped-flux rule
@@ -246,6 +255,10 @@ def severe_seas(conditions=SEVERE_CONDITIONS, *, duration_s: float = 300.0, seed
     of the bow and CG impact peaks, the share of time airborne and the number of launches (the whole keel
     leaving the water), the mean tow force over the weight and, from the audit, the exit flux's work and
     the smallest dissipation rate (negative: the water created energy).
+
+    The runs take the integrator of the model version ``model`` but never its empirical added resistance:
+    the table compares the strip theory's OWN R_AW with Savitsky & Brown's, which v2's term would put into
+    the tow force (a circular comparison). The audits are RK4 (:func:`planing_env.energy.audit`).
     """
     rows = []
     for vl, hs_b, lcg in conditions:
@@ -257,8 +270,10 @@ def severe_seas(conditions=SEVERE_CONDITIONS, *, duration_s: float = 300.0, seed
         for rule, coefficients in (("zarnick", ZARNICK), ("clipped-flux (v0)", RELEASE_0_1)):
             runs = []
             for seed in seeds:
+                # the model's integrator, without its empirical term: this R_AW is the strip theory's own
                 hist = simulate(hull, IrregularSea("pm", hs, tp), duration_s=duration_s, speed_mps=speed,
-                                towed=True, coefficients=coefficients, n_strips=n_strips, rng=seed)
+                                towed=True, coefficients=coefficients, n_strips=n_strips, rng=seed, model=model,
+                                added_resistance="none")
                 rise = -(hist.cg_depth_m - np.median(hist.cg_depth_m))
                 stats = seakeeping_statistics(hist, transient_s=min(5.0, 0.5 * hist.time_s[-1]), hull=hull)
                 dry = hist.diagnostic("wetted_keel_length_m") <= 0.0
@@ -272,6 +287,7 @@ def severe_seas(conditions=SEVERE_CONDITIONS, *, duration_s: float = 300.0, seed
             audit = energy.audit(hull, sea, duration_s=audit_s, speed_mps=speed, coefficients=coefficients,
                                  n_strips=n_strips, rng=0)
             rows.append({
+                "model": model,
                 "speed_length_ratio": vl, "wave_height_over_beam": hs_b, "lcg_from_stem": lcg, "exit_rule": rule,
                 "runs": len(runs), "finished": sum(r["ok"] for r in runs),
                 "failures": [f"seed {s}: {r['message']} at {r['end_s']:.0f} s" for s, r in zip(seeds, runs)
@@ -296,10 +312,12 @@ def severe_seas(conditions=SEVERE_CONDITIONS, *, duration_s: float = 300.0, seed
 
 def severe_seas_text(rows: list[dict]) -> str:
     """A Markdown table of :func:`severe_seas`."""
+    model = rows[0].get("model", "v1")  # (rows written before the field: v1)
     lines = [
         "Severe seas: Fridsma 20°, towed, Pierson–Moskowitz T_p = 15.63 √(H1/3/g), "
-        f"{rows[0]['duration_s']:.0f} s per seed at model scale. Peaks low-passed (one per impact); "
-        "energy from a 10 s audit (30 components).",
+        f"{rows[0]['duration_s']:.0f} s per seed at model scale; model {model}'s integrator "
+        f"({model_version(model).integrator.upper()}) without the empirical added resistance. Peaks "
+        "low-passed (one per impact); energy from a 10 s audit (30 components, RK4).",
         "",
         "| V/√L | H1/3/b | exit rule | finished | max CG rise (m) | max pitch (°) | max bow (g) | bow mean / A1/10 (g) "
         "| CG mean / A1/10 (g) | airborne | launches | R_AW/W: strip theory / with the empirical term / S&B "
@@ -323,10 +341,10 @@ def severe_seas_text(rows: list[dict]) -> str:
              for r in rows if r["failures"]]
     if fails:
         lines += ["", "Failures: " + " | ".join(fails)]
-    lines += ["", "R_AW: mean tow force in the sea less the calm-water resistance, over the weight. The strip theory's "
-              "own is near zero or negative (docs/physics.md §6); the empirical term "
-              "(`added_resistance=\"savitsky-brown\"`, off by default) adds Savitsky & Brown's (1976) regression, "
-              "the last figure, to the tow force."]
+    lines += ["", "R_AW: mean tow force in the sea less the calm-water resistance, over the weight, with the "
+              "empirical term off (the strip theory's own, near zero or negative; docs/physics.md §6); the "
+              "empirical term (`added_resistance=\"savitsky-brown\"`, on in the v2 model as its extrapolated "
+              "form) adds Savitsky & Brown's (1976) regression, the last figure, to the tow force."]
     return "\n".join(lines)
 
 
@@ -416,8 +434,9 @@ def wave_radiation_estimate(hull: Hull, speed_mps: float, sea, *, duration_s: fl
     """
     comps, _ = _components(sea, seed, speed_mps)
     transient = 20.0 * math.sqrt(hull.length_m / GRAVITY)
+    # v1 (RK4): the model docs/physics.md §6 quotes it on (a component array takes no empirical term)
     hist = simulate(hull, comps, duration_s=duration_s + transient, speed_mps=speed_mps, towed=True,
-                    coefficients=ZARNICK, n_strips=n_strips)
+                    coefficients=ZARNICK, n_strips=n_strips, model="v1")
     nodes = pack(hull, ZARNICK, n_strips=n_strips, towed_speed_mps=speed_mps).nodes
     xi, zeta, slope = nodes[NODE_XI], nodes[NODE_KEEL_ZETA], nodes[NODE_KEEL_SLOPE]
     m = len(xi)

@@ -198,13 +198,14 @@ def test_option_off_reproduces_the_reference_records_and_a_zero_table_is_off():
     u = model.speed_from_speed_length_ratio(6.0)
     wave = RegularWave(0.111 * 2 * model.beam_m, 3 * model.length_m)
     zeros = ar.AddedResistanceTable((0.0, 10.0, 50.0), (0.0, 0.0, 0.0))
-    regular = [simulate(model, wave, duration_s=4.0, speed_mps=u, towed=True, added_resistance=a)
+    regular = [simulate(model, wave, duration_s=4.0, speed_mps=u, towed=True, added_resistance=a, model="v1")
                for a in (None, zeros)]
     _assert_as_reference(regular[0].diagnostics, ref["regular_diagnostics"], same_cpu, 1e-8)
     boat = patrol_10m()
     sea = IrregularSea("jonswap", 1.5, 6.0, gamma=3.3)
     free = [simulate(boat, sea, duration_s=20.0, speed_mps=15.0, actuators=patrol_10m_actuators(),
-                     command=(0.7, 0.05, 0.0), n_strips=30, rng=4, added_resistance=a) for a in (None, zeros)]
+                     command=(0.7, 0.05, 0.0), n_strips=30, rng=4, added_resistance=a, model="v1")
+            for a in (None, zeros)]
     _assert_as_reference(free[0].states, ref["irregular_states"], same_cpu, 1e-5)
     for off, zero in (regular, free):
         np.testing.assert_array_equal(zero.states, off.states)
@@ -286,8 +287,8 @@ def test_towed_tank_model_in_the_severe_sea():
     sea = IrregularSea("pm", hs, 15.63 * math.sqrt(hs / GRAVITY))
     weight = _weight(hull)
     transient = 20.0 * math.sqrt(hull.length_m / GRAVITY)
-    off, on = (simulate(hull, sea, duration_s=15.0 + transient, speed_mps=u, towed=True, rng=0, added_resistance=a)
-               for a in (None, "savitsky-brown"))
+    off, on = (simulate(hull, sea, duration_s=15.0 + transient, speed_mps=u, towed=True, rng=0, added_resistance=a,
+                        model="v1") for a in (None, "savitsky-brown"))
     assert off.status == on.status == STATUS_OK
     np.testing.assert_array_equal(on.states, off.states)
     r_aw = ar.savitsky_brown(hull, u, hs)
@@ -313,7 +314,8 @@ def test_fixed_throttle_boat_slows_in_waves_with_the_option():
     speeds = {}
     for model in (None, "savitsky-brown"):
         hist = simulate(hull, sea, duration_s=60.0, speed_mps=calm.speed_mps, actuators=hardware,
-                        command=(0.6, 0.0, 0.0), n_strips=30, rng=0, initial_state=calm.state, added_resistance=model)
+                        command=(0.6, 0.0, 0.0), n_strips=30, rng=0, initial_state=calm.state, added_resistance=model,
+                        model="v1")
         assert hist.status == STATUS_OK
         speeds[model] = hist.states[hist.control_time_s >= 40.0, S_U].mean()
     assert speeds[None] > calm.speed_mps

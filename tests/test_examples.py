@@ -99,7 +99,9 @@ def test_irregular_sea_statistics(tmp_path):
         assert run["n_impacts_bow"] > 20  # one per wave encounter or so, ~1.3 Hz over 60 s
         assert 0.0 < run["significant_heave_m"] < 2.0 and 0.5 < run["mean_trim_deg"] < 10.0
     assert s["towed"]["mean_speed_mps"] == pytest.approx(30 * KNOT, rel=1e-6)
-    assert 25 * KNOT < s["free_running"]["mean_speed_mps"] < 35 * KNOT
+    # The simulation API's default model (v2) adds Savitsky & Brown's added resistance: at the calm-water
+    # throttle of 30 kn the free boat slows in the Hs 0.6 m sea (21.6 kn measured, --fast), as a boat does.
+    assert 15 * KNOT < s["free_running"]["mean_speed_mps"] < 28 * KNOT
     assert 0.3 < s["free_running_throttle"] < 1.0
 
 

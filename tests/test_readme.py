@@ -119,3 +119,26 @@ def test_the_goal_block_checks_every_criterion():
     for name in ("SLOW", "ENDS", "BUMPY", "POOR", "RADARWEAK", "PEEKSHORT", "PEEKENDS"):
         assert rows[f"{name} (zoo)"].endswith("| not met |"), name
     assert "| 0.929 |" in rows["PEEK (zoo)"] and rows["mpc-oracle"].endswith("| the ceiling |")
+
+
+def test_the_validation_tables_say_which_model_they_used():
+    """The validation file's model version in the tables' captions (a file without one is v1's), and the
+    model checks' convergence rows (the env's strips with the model's integrator) where the file has them."""
+    from tools.readme import render_fidelity_checks, render_fidelity_waves
+
+    keys = ("heave_ratio", "pitch_ratio", "cg_acc_g", "bow_acc_g")
+    row = {"wavelength_over_length": 2.0, **dict.fromkeys(keys, 0.5), **dict.fromkeys(
+        [f"{who}_{k}" for who in ("zarnick", "fridsma") for k in keys], None)}
+    checks = {"resonant_pitch_ratio": 2.19, "strips": 40, "max_change_doubling_strips": 0.001,
+              "max_change_quarter_substep": 0.0001,
+              "convergence": [{"hs_m": hs, "strips": 30, "substep_s": 0.005, "integrator": "rk3", "max_abs_percent": v}
+                              for hs, v in ((1.0, 0.064), (2.0, 0.346))]}
+    doc = {"command": "planing-env validate", "date": "2026-12-21", "planing_env_version": "0.2.0",
+           "data": {"model": "v2", "responses": [row], "checks": checks}}
+    assert "model v2." in render_fidelity_waves({"validation": doc})
+    text = render_fidelity_checks({"validation": doc})
+    assert "model v2" in text and "with RK3 (30 strips, substep 5 ms)" in text and "0.06% / 0.35%" in text
+    old = {**doc, "data": {"responses": [row], "checks": {k: v for k, v in checks.items() if k != "convergence"}}}
+    assert "model v1." in render_fidelity_waves({"validation": old})
+    assert "model v1" in render_fidelity_checks({"validation": old}) and "RK" not in render_fidelity_checks(
+        {"validation": old})

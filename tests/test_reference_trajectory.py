@@ -77,15 +77,16 @@ def make() -> dict:
     out["vector_rewards"] = np.array(vrewards)
     model = fridsma(20.0, 0.59)
     u = model.speed_from_speed_length_ratio(6.0)
+    # The records are the -v1 dynamics (RK4, no added resistance): model="v1", not the API's newest default.
     hist = simulate(model, RegularWave(0.111 * 2 * model.beam_m, 3 * model.length_m), duration_s=4.0, speed_mps=u,
-                    towed=True)
+                    towed=True, model="v1")
     # Every 7th sample is enough to see any change (a change moves every later sample).
     out["regular_samples"] = np.stack([hist.acc_cg_g, hist.acc_bow_g, hist.cg_depth_m, hist.pitch_rad,
                                        hist.bottom_pressure_pa])[:, ::7]
     out["regular_diagnostics"] = hist.diagnostics
     boat = patrol_10m()
     hist = simulate(boat, IrregularSea("jonswap", 1.5, 6.0, gamma=3.3), duration_s=20.0, speed_mps=15.0,
-                    actuators=patrol_10m_actuators(), command=(0.7, 0.05, 0.0), n_strips=30, rng=4)
+                    actuators=patrol_10m_actuators(), command=(0.7, 0.05, 0.0), n_strips=30, rng=4, model="v1")
     out["irregular_samples"] = np.stack([hist.acc_cg_g, hist.acc_bow_g, hist.cg_depth_m, hist.pitch_rad,
                                          hist.speed_mps, hist.bottom_pressure_pa])[:, ::7]
     out["irregular_states"] = hist.states

@@ -296,7 +296,7 @@ def test_the_first_release_rule_fails_the_tank_condition():
     hull = fridsma(20.0, 0.64)
     u = hull.speed_from_speed_length_ratio(6.0)
     hist = simulate(hull, _tank_sea(hull, 0.444), duration_s=300.0, speed_mps=u, towed=True, rng=0,
-                    coefficients=RELEASE_0_1)
+                    coefficients=RELEASE_0_1, model="v1")  # RK4, the first release's integrator
     assert hist.status == STATUS_PITCH_LIMIT
 
 

@@ -85,9 +85,94 @@ def test_model_names_resolve_and_are_checked():
     assert model_arguments("v2", RegularWave(0.5, 30.0), None, None) == ("rk3", None)
     assert model_arguments("v2", sea, "rk4", "savitsky-brown") == ("rk4", "savitsky-brown")
     assert model_arguments("v1", sea, None, None) == ("rk4", None)
+    assert model_arguments("v2", sea, None, "none") == ("rk3", None)  # v2's integrator without the empirical term
+    assert model_arguments(None, sea, None, "none") == ("rk4", None)
     assert model_version("v2").integrator == config_for_version(2).integrator
     with pytest.raises(ValueError, match=r"model = 'v9' is not valid; choose one of \('v1', 'v2'\)"):
         model_version("v9")
+
+
+def test_the_simulation_api_defaults_to_the_newest_model():
+    """simulate's default is model=LATEST_MODEL (RK3 and the extrapolated S&B term in an irregular sea);
+    model="v1" is RK4 without added resistance, bit for bit; added_resistance="none" keeps v2's RK3 alone."""
+    import inspect
+
+    from planing_env.actuators import patrol_10m_actuators
+    from planing_env.hull import patrol_10m
+    from planing_env.layout import S_U
+    from planing_env.models import LATEST_MODEL
+    from planing_env.seaway import IrregularSea
+    from planing_env.simulation import irregular_sea_statistics, regular_wave_response, simulate
+
+    assert LATEST_MODEL == "v2"
+    for face in (simulate, regular_wave_response, irregular_sea_statistics):
+        assert inspect.signature(face).parameters["model"].default == LATEST_MODEL, face.__name__
+    boat, sea = patrol_10m(), IrregularSea("jonswap", 1.0, 6.0, n_components=20)
+    kw = dict(duration_s=2.0, speed_mps=15.0, actuators=patrol_10m_actuators(), command=(0.7, 0.0, 0.0),
+              n_strips=20, rng=1)
+    default, latest = simulate(boat, sea, **kw), simulate(boat, sea, model=LATEST_MODEL, **kw)
+    np.testing.assert_array_equal(default.states, latest.states)
+    assert default.extra["integrator"] == "rk3"
+    assert default.extra["added_resistance"](15.0) == model_table(SAVITSKY_BROWN_EXTRAPOLATED, boat, 1.0)(15.0) > 0
+    v1 = simulate(boat, sea, model="v1", **kw)
+    bare = simulate(boat, sea, model=None, integrator="rk4", added_resistance=None, **kw)
+    np.testing.assert_array_equal(v1.states, bare.states)
+    assert v1.extra["integrator"] == "rk4" and "added_resistance" not in v1.extra
+    plain = simulate(boat, sea, added_resistance="none", **kw)
+    np.testing.assert_array_equal(plain.states, simulate(boat, sea, model=None, integrator="rk3", **kw).states)
+    assert plain.extra["integrator"] == "rk3" and "added_resistance" not in plain.extra
+    assert default.states[-1, S_U] < plain.states[-1, S_U]  # the free boat slowed by the empirical term
+    assert not np.array_equal(plain.states, v1.states)  # RK3 against RK4
+    stats = irregular_sea_statistics(boat, 15.0, sea, duration_s=3.0, transient_s=0.5, n_strips=20,
+                                     added_resistance="none")
+    assert "added_resistance_N" not in stats
+
+
+def test_validate_takes_the_model_by_name_and_records_it(monkeypatch, tmp_path, capsys):
+    """`validate --model v1` (and its default, v2) reaches every table's computation and is recorded in the
+    payload and the report; the tables' work is stubbed here (tests/test_validation.py runs the real one)."""
+    from planing_env import drop_test, validation, validation_seas
+    from planing_env.agents import reward_audit
+    from planing_env.cli import main
+
+    seen = []
+
+    def recorder(name, result):
+        def stub(*args, model, **kwargs):
+            seen.append((name, model))
+            return result
+        return stub
+
+    monkeypatch.setattr(validation, "response_comparison", recorder("responses", []))
+    monkeypatch.setattr(validation, "calm_water_comparison", lambda **kwargs: [])
+    monkeypatch.setattr(validation_seas, "seaway_comparison", recorder("seaway", []))
+    monkeypatch.setattr(validation_seas, "severe_seas", recorder("severe", []))
+    monkeypatch.setattr(validation_seas, "severe_seas_text", lambda rows: "severe")
+    monkeypatch.setattr(reward_audit, "reward_audit", lambda **kwargs: [])
+    monkeypatch.setattr(reward_audit, "reward_audit_text", lambda rows: "")
+    monkeypatch.setattr(drop_test, "drop_test_comparison", lambda: [])
+    monkeypatch.setattr(drop_test, "drop_test_comparison_text", lambda rows: "")
+    for extra, model in ((["--model", "v1"], "v1"), ([], "v2")):
+        seen.clear()
+        out = tmp_path / model
+        assert main(["validate", "--quick", "--no-plots", "--seaway", "--out", str(out), "--json", *extra]) == 0
+        payload = json.loads(capsys.readouterr().out)
+        assert payload["model"] == model
+        assert seen == [("responses", model), ("seaway", model), ("severe", model)]
+        assert json.loads((out / "report.json").read_text())["model"] == model
+        assert f"model {model} (RK{4 if model == 'v1' else 3}," in (out / "report.md").read_text()
+    # Without --quick: the model checks and the env discretisation's convergence rows, on the model named.
+    from planing_env import benchmark
+
+    monkeypatch.setattr(validation, "model_checks", recorder("checks", {"resonant_pitch_ratio": 2.2}))
+    monkeypatch.setattr(benchmark, "model_convergence", lambda model: [{"integrator": model_version(model).integrator}])
+    seen.clear()
+    assert main(["validate", "--no-plots", "--out", str(tmp_path / "full"), "--json", "--model", "v1"]) == 0
+    checks = json.loads(capsys.readouterr().out)["checks"]
+    assert seen == [("responses", "v1"), ("checks", "v1")] and checks["convergence"] == [{"integrator": "rk4"}]
+    with pytest.raises(SystemExit):
+        main(["validate", "--quick", "--model", "v0"])
+    assert "--model" in capsys.readouterr().err
 
 
 def test_cli_model_option(capsys):

@@ -166,3 +166,6 @@ def test_validation_report_writes_its_files(tmp_path):
         assert (tmp_path / name).stat().st_size > 1000
     assert "Zarnick" in (tmp_path / "report.md").read_text()
     assert len(report.responses) == 5
+    # the newest model by default, recorded in the payload and the report
+    assert report.as_dict()["model"] == json.loads((tmp_path / "report.json").read_text())["model"] == "v2"
+    assert "model v2 (RK3," in (tmp_path / "report.md").read_text()

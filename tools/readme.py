@@ -108,6 +108,16 @@ def _same_file(doc: dict, name: str) -> str:
     return f"`{RESULTS_DIR}/{name}.json`, {doc['date']}"
 
 
+def _model(doc: dict) -> str:
+    """'model v2': the model version a validation file ran (files written before it was recorded: v1)."""
+    return f"model {doc['data'].get('model', 'v1')}"
+
+
+def _validation_file(doc: dict) -> str:
+    """The validation file's short reference with its model version."""
+    return f"{_same_file(doc, 'validation')}, {_model(doc)}"
+
+
 def _range(values: list[float], fmt: str) -> str:
     lo, hi = min(values), max(values)
     a, b = fmt.format(lo), fmt.format(hi)
@@ -158,8 +168,8 @@ def render_fidelity_waves(docs: dict) -> str:
 
     doc = docs["validation"]
     return "\n".join([
-        f"{_source(doc)}. Regular head waves: Fridsma 20°, LCG 0.59 L, V/√L = 4, H/b = 0.111, prismatic bow, "
-        "Zarnick's coefficients:", "", responses_table(doc["data"]["responses"])])
+        f"{_source(doc)}, {_model(doc)}. Regular head waves: Fridsma 20°, LCG 0.59 L, V/√L = 4, H/b = 0.111, "
+        "prismatic bow, Zarnick's coefficients:", "", responses_table(doc["data"]["responses"])])
 
 
 def render_fidelity_calm(docs: dict) -> str:
@@ -172,7 +182,7 @@ def render_fidelity_calm(docs: dict) -> str:
     dtrim = [r["trim_deg"] - r["savitsky_trim_deg"] for r in rows]
     dres = [100.0 * (r["resistance_over_weight"] / r["savitsky_resistance_over_weight"] - 1.0) for r in rows]
     text = (f"Calm water against Savitsky's method (openplaning {data.get('openplaning_version') or '?'}), "
-            f"V/√L = {min(ratios):g} … {max(ratios):g} ({_same_file(doc, 'validation')}): our trim runs "
+            f"V/√L = {min(ratios):g} … {max(ratios):g} ({_validation_file(doc)}): our trim runs "
             f"{_signed_range(dtrim, '{:.1f}', '°', 'above', 'below')} Savitsky's and our resistance "
             f"{_signed_range(dres, '{:.0f}', '%', 'above', 'below')} it")
     fridsma = [r for r in data["calm_water"] if r.get("fridsma_trim_deg") is not None]
@@ -218,7 +228,7 @@ def render_fidelity_seaway(docs: dict) -> str:
             part += f" ({failed} stopped by the kernel)"
         parts.append(part)
     r0 = rows[0]
-    return (f"In irregular head seas (`planing-env validate --seaway`; {_same_file(doc, 'validation')}; "
+    return (f"In irregular head seas (`planing-env validate --seaway`; {_validation_file(doc)}; "
             f"{r0['duration_s']:.0f} s of record per condition at model scale, Pierson–Moskowitz, seed {r0['seed']}) "
             "our A1/10 impact accelerations against Savitsky & Brown's (1976) regression run "
             + "; ".join(parts) + ".")
@@ -229,11 +239,20 @@ def render_fidelity_checks(docs: dict) -> str:
     c = doc["data"].get("checks")
     if not c:
         return "(No model checks in the result file: `planing-env validate` without --quick writes them.)"
-    return (f"The resonant case that pins the 2Uθ̇ terms ({_same_file(doc, 'validation')}): Fridsma 20°, LCG 0.62 L, "
+    text = (f"The resonant case that pins the 2Uθ̇ terms ({_validation_file(doc)}): Fridsma 20°, LCG 0.62 L, "
             f"V/√L = 6, λ/L = 4 gives a pitch ratio of {c['resonant_pitch_ratio']:.2f} (2.2 expected; 4.1 if one "
             f"term is dropped). Doubling the strips ({c['strips']} → {2 * c['strips']}) changes the V/√L = 4 "
             f"ratios at λ/L = 2 and 4 by {c['max_change_doubling_strips']:.4f} at most, a quarter of the substep "
             f"by {c['max_change_quarter_substep']:.5f}.")
+    conv = c.get("convergence")  # (files written before the validation measured it have none)
+    if conv:
+        integrator = conv[0].get("integrator", "rk4").upper()
+        text += (f" The env's discretisation with {integrator} ({conv[0]['strips']} strips, substep "
+                 f"{1e3 * conv[0]['substep_s']:g} ms) against 80 strips at Courant 0.125, the 10 m boat towed at "
+                 "30 kn: the largest difference of bow/CG A1/10 and significant heave/pitch is "
+                 + " / ".join(f"{r['max_abs_percent']:.2f}%" for r in conv) + " at JONSWAP Hs "
+                 + " / ".join(f"{r['hs_m']:g}" for r in conv) + " m (criterion 1%).")
+    return text
 
 
 def render_fidelity_deviations(docs: dict) -> str:
@@ -252,13 +271,14 @@ def render_fidelity_deviations(docs: dict) -> str:
             f"converged, the pitch agrees); resistance at V/√L = 3 ({deficit:+.0f}% against Savitsky){tail}.")
 
 
-def _validation_table(docs: dict, key: str, text, command: str) -> str:
-    """A table of the validation file's ``key`` rows, rendered by ``text`` (validation's own renderer)."""
+def _validation_table(docs: dict, key: str, text, command: str, model: bool = True) -> str:
+    """A table of the validation file's ``key`` rows, rendered by ``text`` (validation's own renderer);
+    ``model``: say the file's model version (not for the env-based reward audit, whose text names its ids)."""
     doc = docs["validation"]
     rows = doc["data"].get(key)
     if not rows:
         return f"(No {key.replace('_', ' ')} in the result file: `{command}` writes it.)"
-    return f"({_same_file(doc, 'validation')}) " + text(rows)
+    return f"({_validation_file(doc) if model else _same_file(doc, 'validation')}) " + text(rows)
 
 
 def render_severe(docs: dict) -> str:
@@ -270,7 +290,7 @@ def render_severe(docs: dict) -> str:
 def render_reward_audit(docs: dict) -> str:
     from planing_env.agents.reward_audit import reward_audit_text
 
-    return _validation_table(docs, "reward_audit", reward_audit_text, "planing-env validate")
+    return _validation_table(docs, "reward_audit", reward_audit_text, "planing-env validate", model=False)
 
 
 def render_drop_gauge(docs: dict) -> str:
