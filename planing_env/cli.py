@@ -13,7 +13,7 @@ import math
 import sys
 import time
 
-from . import ENV_IDS, speed_loss, validity
+from . import ENV_IDS, speed_loss, validation, validity
 from ._version import __version__
 from .added_resistance import MODELS
 from .models import LATEST_MODEL, add_model_argument, model_version
@@ -525,20 +525,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_speed_loss)
 
     p = sub.add_parser("validate", help="fidelity report: the model against Fridsma, Zarnick and Savitsky")
-    add_model_argument(p)  # the model version every table runs, recorded in the payload ("model")
-    p.add_argument("--out", default="validation_report", help="folder for the report and plots")
-    p.add_argument("--no-plots", action="store_true")
-    p.add_argument("--quick", action="store_true", help="fewer points (for tests)")
-    p.add_argument("--seaway", action="store_true",
-                   help="add the irregular-sea comparison with Savitsky & Brown (1976) (a few minutes)")
-    p.add_argument("--seaway-duration", type=float, default=200.0, help="record per condition (s, model scale)")
-    p.add_argument("--severe-duration", type=float, default=300.0,
-                   help="record per seed of the severe-seas table (s, model scale; default 300)")
-    p.add_argument("--buoyancy", action="store_true",
-                   help="add the buoyancy-direction study: vertical (Zarnick) against keel-normal buoyancy on "
-                        "calm resistance, trim, the regular-wave errors, R_AW and the energy audit (~10 min)")
-    p.add_argument("--json", action="store_true")
-    _add_results_argument(p, "validation.json")
+    validation.add_arguments(p, _add_results_argument)  # its options (--model, --seaway, ...): planing_env.validation
     p.set_defaults(func=cmd_validate)
 
     p = sub.add_parser("evaluate", help="the seakeeping-controller benchmark on a fixed grid of sea states")

@@ -23,7 +23,7 @@ from ._version import __version__
 from .equilibrium import calm_water_equilibrium
 from .hull import Hull, fridsma
 from .hydrodynamics import ZARNICK
-from .models import LATEST_MODEL, model_label, model_version
+from .models import LATEST_MODEL, add_model_argument, model_label, model_version
 from .simulation import regular_wave_response
 
 FRIDSMA_FILE = "fridsma1969_20deg_vl4.json"
@@ -202,6 +202,24 @@ def model_checks(n_strips: int = 40, model: str = LATEST_MODEL) -> dict:
 
     return {"model": model, "integrator": integrator, "resonant_pitch_ratio": resonant.pitch_ratio,
             "strips": n_strips, "max_change_doubling_strips": change(fine), "max_change_quarter_substep": change(short)}
+
+
+def add_arguments(p, add_results_argument) -> None:
+    """The ``validate`` subcommand's options on its argparse parser (the CLI passes its --results option)."""
+    add_model_argument(p)  # the model version every table runs, recorded in the payload ("model")
+    p.add_argument("--out", default="validation_report", help="folder for the report and plots")
+    p.add_argument("--no-plots", action="store_true")
+    p.add_argument("--quick", action="store_true", help="fewer points (for tests)")
+    p.add_argument("--seaway", action="store_true",
+                   help="add the irregular-sea comparison with Savitsky & Brown (1976) (a few minutes)")
+    p.add_argument("--seaway-duration", type=float, default=200.0, help="record per condition (s, model scale)")
+    p.add_argument("--severe-duration", type=float, default=300.0,
+                   help="record per seed of the severe-seas table (s, model scale; default 300)")
+    p.add_argument("--buoyancy", action="store_true",
+                   help="add the buoyancy-direction study: vertical (Zarnick) against keel-normal buoyancy on "
+                        "calm resistance, trim, the regular-wave errors, R_AW and the energy audit (~10 min)")
+    p.add_argument("--json", action="store_true")
+    add_results_argument(p, "validation.json")
 
 
 def _openplaning_version() -> str | None:
