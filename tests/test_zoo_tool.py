@@ -30,7 +30,7 @@ def test_a_run_ships_under_its_name_with_its_record_and_evaluates(tmp_path):
     assert record["residual"] == "damping"  # the run's own record, kept
     report = evaluate(str(path), Grid("tiny", 1, (0.5,), (6.0,), (EVAL_SEED_BASE,), 2.0))
     assert report.controller == "mine" and np.isfinite(report.overall["mean_return"])
-    with pytest.raises(ValueError, match="dataset.npz"):
+    with pytest.raises(ValueError, match=r"dataset\.npz"):
         (run / "dataset.npz").unlink()
         ship(run, "again", dataset=True, zoo=zoo)
     with pytest.raises(ValueError, match="not a finished run"):
