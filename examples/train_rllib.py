@@ -1,4 +1,4 @@
-"""Train PPO (Ray RLlib, new API stack) on PlaningHull-v1 with several env runners, each stepping the native vector env.
+"""Train PPO (Ray RLlib, new API stack) on PlaningHull-v2 with several env runners, each stepping the native vector env.
 
 Needs the optional extra: ``pip install "planing-env[rllib]"`` (ray[rllib] 2.61 pins gymnasium 1.2.2; install a CPU
 torch wheel first, or pip pulls a CUDA build). The config is planing_env.rllib.ppo_config: every env runner builds

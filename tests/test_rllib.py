@@ -46,7 +46,7 @@ def test_one_ppo_iteration_on_two_runners(local_ray):
     config = ppo_config(num_env_runners=NUM_ENV_RUNNERS, num_envs_per_env_runner=NUM_ENVS, seed=SEED,
                         train_batch_size=BATCH, minibatch_size=200, num_epochs=2, num_cpus_per_env_runner=0.5,
                         episode_s=5.0)
-    assert config.env == rllib_env_name("PlaningHull-v1")
+    assert config.env == rllib_env_name("PlaningHull-v2")  # the newest id by default
     algo = config.build_algo()
     try:
         result = algo.train()

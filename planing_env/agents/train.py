@@ -256,8 +256,8 @@ def train(
 
 
 def _student(init_from, algo: str) -> dict:
-    """The model ``init_from`` names (a run folder or a .zip): path, residual, observation options, the
-    observation statistics it was fitted with."""
+    """The model ``init_from`` names (a run folder, a .zip or ``zoo:NAME``): path, residual, observation
+    options, the observation statistics it was fitted with."""
     import pickle
 
     from .evaluate import vecnormalize_path
@@ -265,7 +265,7 @@ def _student(init_from, algo: str) -> dict:
     if algo != "ppo":
         raise ValueError(f"init_from loads a PPO policy (a distil student or a PPO run): algo must be 'ppo', not "
                          f"{algo!r}")
-    path = Path(init_from)
+    path = zoo_model(str(init_from)[4:]) if str(init_from).startswith("zoo:") else Path(init_from)
     if path.is_dir():
         path = path / "ppo.zip"
     if not path.is_file():
@@ -356,8 +356,9 @@ def add_arguments(p) -> None:
                    help="train a residual policy on a classical controller (e.g. damping): "
                         "action = controller(obs) + scale · policy(obs), so learning starts at the bar")
     p.add_argument("--residual-scale", type=float, default=0.5, help="the residual's scale (default 0.5)")
-    p.add_argument("--init-from", default=None, metavar="RUN_DIR",
-                   help="start PPO from a trained policy (e.g. a `planing-env distil` student): its actor, "
+    p.add_argument("--init-from", default=None, metavar="RUN_DIR|zoo:NAME",
+                   help="start PPO from a trained policy (e.g. a `planing-env distil` student, or a shipped one: "
+                        "zoo:distil_standard): its actor, "
                         "observation statistics, residual and observation options; a fresh value network")
     p.add_argument("--init-log-std", type=float, default=None,
                    help="the initial log std of the policy's actions (e.g. -1.5; default the YAML's)")
