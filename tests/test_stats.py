@@ -50,6 +50,12 @@ def test_ratio_and_relative_difference_are_of_the_means():
         paired_bootstrap(a, b[:2])
     with pytest.raises(ValueError, match="positive reference"):
         paired_bootstrap(a, -b, "ratio")
+    # A run of the reference may be negative (a rough sea's penalties); the ratio is of the means.
+    c = np.array([2.0, 4.0, 6.0, 5.0, 3.0] * 4)
+    d = np.array([3.0, -0.5, 4.0, 4.0, 2.0] * 4)
+    assert paired_bootstrap(c, d, "ratio")["estimate"] == pytest.approx(c.mean() / d.mean())
+    with pytest.raises(ValueError, match="every resample"):  # a reference whose resampled mean can be ≤ 0
+        paired_bootstrap(np.ones(3), np.array([5.0, -4.9, 0.1]), "ratio")
     with pytest.raises(ValueError, match="n_resamples"):
         paired_bootstrap(a, b, n_resamples=10)
 

@@ -56,8 +56,10 @@ def paired_bootstrap(a, b, kind: str = "difference", *, n_resamples: int = BOOTS
         raise ValueError(f"paired samples need the same length ≥ 2, got {a.size} and {b.size}")
     if not (np.all(np.isfinite(a)) and np.all(np.isfinite(b))):
         raise ValueError("paired_bootstrap: samples must be finite")
-    if kind != "difference" and np.any(b <= 0.0):
-        raise ValueError(f"a {kind} needs a positive reference sample b")
+    # A ratio of means needs a positive reference mean (single runs may be negative: a rough sea's penalties
+    # can outweigh its making way), in the sample and in every resample.
+    if kind != "difference" and not b.mean() > 0.0:
+        raise ValueError(f"a {kind} needs a positive reference mean of sample b (got {b.mean():g})")
     if not (isinstance(n_resamples, (int, np.integer)) and 100 <= n_resamples <= 10_000_000):
         raise ValueError(f"n_resamples = {n_resamples!r} is outside the valid range [100, 10 000 000]")
     if not 0.5 <= level < 1.0:
@@ -68,7 +70,11 @@ def paired_bootstrap(a, b, kind: str = "difference", *, n_resamples: int = BOOTS
     chunk = max(1, 2_000_000 // n)  # bound the index array's memory
     for start in range(0, n_resamples, chunk):
         idx = rng.integers(0, n, size=(min(chunk, n_resamples - start), n))
-        stats[start:start + idx.shape[0]] = _statistic(a[idx].mean(axis=1), b[idx].mean(axis=1), kind)
+        mean_b = b[idx].mean(axis=1)
+        if kind != "difference" and np.any(mean_b <= 0.0):
+            raise ValueError(f"a {kind} needs a positive reference mean of sample b in every resample (a resample's "
+                             f"is {mean_b.min():g}): compare differences instead")
+        stats[start:start + idx.shape[0]] = _statistic(a[idx].mean(axis=1), mean_b, kind)
     tail = 50.0 * (1.0 - level)
     low, high = np.percentile(stats, [tail, 100.0 - tail])
     return {"estimate": float(_statistic(a.mean(), b.mean(), kind)), "low": float(low), "high": float(high),
