@@ -79,8 +79,18 @@ def test_a_smoke_distillation_learns_loads_evaluates_and_resumes(tmp_path, capsy
     assert np.array_equal(copied["obs"], new["obs"]) and int(copied["episodes"]) == 9
     record = json.loads((tmp_path / "from_labels" / "train_info.json").read_text())["distillation"]
     assert [r["round"] for r in record["rounds"]] == ["fit"] and record["labels"] == len(new["obs"])
+    assert record["rounds"][0]["source"] == str(out / D.DATASET)
+    assert (record["rounds"][0]["source_rounds_done"], record["rounds"][0]["source_episodes"]) == (3, 9)
     assert sum(record["rounds"][0]["held_out_mse"]) < sum(record["rounds"][0]["held_out_mse_before"])
     assert type(load_model(fitted)).__name__ == "PPO"
+    # The command line's way (the README's main command): a student from given labels, then its evaluation
+    # beside damping and damping holding its speed.
+    capsys.readouterr()
+    assert main(["distil", "--out", str(tmp_path / "cli"), "--dataset", str(out / D.DATASET), "--rounds", "0",
+                 "--episode-s", "6", "--evaluate", "smoke"]) == 0
+    text = capsys.readouterr().out
+    assert "| student | standard |" in text and "| damping | standard |" in text and "| damping@" in text, text
+    assert (tmp_path / "cli" / "evaluation" / "student_smoke.json").is_file()
     with pytest.raises(ValueError, match="dataset"):
         D.distil(tmp_path / "nothing", D.DistilSettings(rounds=0, **SMOKE))
     with pytest.raises(ValueError, match="observations"):  # labels of another observation set

@@ -27,7 +27,19 @@ def test_ci_runs_the_readme_test_command():
     ci = (Path(__file__).resolve().parents[1] / ".ci" / "run").read_text()
     assert "<!-- test-command -->" in ci and "torch==2.13.0" in ci
     assert re.search(r"<!-- test-command -->\n```bash\n.+pytest", README)
-    assert re.search(r"<!-- main-command -->\n```bash\n.+planing-env train", README)
+    assert re.search(r"<!-- main-command -->\n```bash\n.+planing-env distil", README)
+
+
+def test_the_main_command_parses_and_its_shipped_labels_exist():
+    from planing_env.agents.distil import DistilSettings, shipped_dataset
+    from planing_env.agents.imitation import Dataset
+    from planing_env.cli import build_parser
+
+    line = re.search(r"<!-- main-command -->\n```bash\n(.+)\n```", README).group(1)
+    args = build_parser().parse_args(line.split("&& planing-env ", 1)[1].split())
+    assert args.dataset.startswith("zoo:") and args.evaluate == "standard"
+    labels = Dataset.load(shipped_dataset(args.dataset[4:]), DistilSettings(observations=args.observations))
+    assert len(labels) > 10_000 and labels.rounds_done >= 1
 
 
 def test_documented_cli_commands_parse():

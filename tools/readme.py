@@ -514,6 +514,42 @@ def render_ladder(docs: dict) -> str:
     return "\n".join(lines)
 
 
+ZOO = ROOT / "planing_env" / "agents" / "zoo"
+
+
+def render_zoo(docs: dict) -> str:
+    """The shipped models, from their training records in the zoo (what the records say, not typed)."""
+    import json
+
+    from planing_env.agents.evaluate import track_of
+    from planing_env.envs.config import config_for_id
+
+    lines = ["| zoo name | track | model | method | labels or steps | residual | how it was made |",
+             "|---|---|---|---|---|---|---|"]
+    records = sorted(ZOO.glob("*/*_train_info.json"), key=lambda p: (not p.parent.name.startswith("distil"),
+                                                                      p.parent.name))
+    for path in records:
+        info = json.loads(path.read_text())
+        name = path.parent.name
+        changes = {k: tuple(v) if isinstance(v, list) else v for k, v in (info.get("config_changes") or {}).items()}
+        track = track_of(object(), config_for_id("PlaningHull-v2", **changes))
+        method = info.get("method", "reinforcement learning")
+        if method == "distil":
+            d = info["distillation"]
+            rounds = len([r for r in d["rounds"] if r["round"] != "fit"])
+            rounds = max([rounds] + [r.get("source_rounds_done", 0) for r in d["rounds"] if r["round"] == "fit"])
+            amount = f"{d['labels']:,} planner labels, {rounds} DAgger rounds"
+            method = "DAgger on `mpc-oracle`"
+        else:
+            amount = f"{info['timesteps_done']:,} steps"
+            method = f"{info['algo'].upper()} on the reward"
+        how = (info.get("shipped") or {}).get("command") or (
+            f"{info['wall_s'] / 60:.0f} min on a loaded 2-core machine" if "wall_s" in info else "")
+        lines.append(f"| `zoo:{name}` | {track} | `{info['env_id']}` | {method} | {amount} | "
+                     f"{info.get('residual') or '—'} × {info.get('residual_scale', 1):g} | {how} |")
+    return "\n".join(lines)
+
+
 def _grid_key(report: dict, seeds: bool = False) -> tuple:
     """The grid a report ran (name, version, model; with ``seeds`` its seed offset too): reports compare
     only on the same key (files without a model are -v1's)."""
@@ -589,6 +625,7 @@ TABLES = {
     "results": render_results,
     "goal": render_goal,
     "ladder": render_ladder,
+    "zoo": render_zoo,
     "regenerate": render_regenerate,
 }
 """Marker name → renderer of the block between ``<!-- table:NAME -->`` and ``<!-- /table:NAME -->``."""

@@ -225,10 +225,10 @@ def distil(out_dir: str | Path, settings: DistilSettings | None = None, *, resum
         raise ValueError(f"{dataset_path} exists: resume it (--resume) or choose another --out")
     if settings.rounds == 0 and dataset is None:
         raise ValueError("rounds = 0 fits a student on given labels only: pass a dataset (--dataset)")
-    if dataset is not None:
+    source = None if dataset is None else Path(dataset)
+    if source is not None:
         if resume:
             raise ValueError("start from a dataset or resume a run, not both")
-        source = Path(dataset)
         if not source.is_file():
             raise ValueError(f"dataset {str(source)!r} does not exist")
         Dataset.load(source, settings).save(dataset_path, settings)
@@ -238,7 +238,7 @@ def distil(out_dir: str | Path, settings: DistilSettings | None = None, *, resum
     labeller = make_labeller(settings, env)
     obs_dim = env.observation_space.shape[0]
     history = []
-    if (resume or dataset is not None) and dataset_path.exists():
+    if (resume or source is not None) and dataset_path.exists():
         dataset = Dataset.load(dataset_path, settings)
         if (out / "train_info.json").is_file():
             history = json.loads((out / "train_info.json").read_text()).get("distillation", {}).get("rounds", [])
@@ -264,8 +264,10 @@ def distil(out_dir: str | Path, settings: DistilSettings | None = None, *, resum
     elif len(dataset):  # a dataset without its student (given, or interrupted in round 0): fit it first
         result = fit(model, dataset.arrays(), settings, seed=settings.seed)
         normaliser = result.pop("normaliser")
+        # The labels' own history (a given dataset's rounds and episodes), then this fit.
         history.append({"round": "fit", "beta": None, "new_labels": 0, **result,
-                        "source": str(dataset) if dataset is not None else None})
+                        "source": None if source is None else str(source),
+                        "source_rounds_done": dataset.rounds_done, "source_episodes": dataset.episodes})
 
     seas = [(hs, tp) for hs in settings.hs_m for tp in settings.tp_s]
     steps_per_episode = config.max_episode_steps
@@ -424,6 +426,9 @@ def add_arguments(p) -> None:
     p.add_argument("--dataset", default=None, metavar="PATH|zoo:NAME",
                    help="start from these labels (a dataset.npz of the same observation set, or a shipped one, "
                         "e.g. zoo:distil_standard); with --rounds 0 the student is fitted on them alone")
+    p.add_argument("--evaluate", choices=("none", "smoke", "standard"), default="none",
+                   help="then evaluate the student on this grid beside damping and damping holding its speed "
+                        "(same seas; paired differences with bootstrap 95%% intervals)")
     p.add_argument("--label-rate", action="store_true",
                    help="only measure the planner's labels per second at these settings and exit")
     p.add_argument("--json", action="store_true")
@@ -457,9 +462,40 @@ def run(args) -> int:
         print(f"{stop} (labels kept in {Path(args.out) / DATASET}; `--resume` extends them)", file=sys.stderr)
         return 130
     info = json.loads((Path(args.out) / "train_info.json").read_text())
-    if args.json:
+    if args.json and args.evaluate == "none":
         print(json.dumps(info["distillation"]))
-    else:
+    elif not args.json:
         print(f"student → {model} ({info['distillation']['labels']:,} labels); "
               f"`planing-env evaluate --controller {model}` evaluates it")
+    if args.evaluate != "none":
+        result = evaluate_student(model, args.evaluate, Path(args.out) / "evaluation")
+        print(json.dumps({"distillation": info["distillation"], "evaluation": result["as_dict"]}) if args.json
+              else result["text"])
     return 0
+
+
+def evaluate_student(model: Path, grid: str, out_dir: Path) -> dict:
+    """The student on ``grid`` beside ``damping`` (the bar) and ``damping`` holding the student's mean speed,
+    with the paired differences (return ratio against damping; bow A1/10 and crew VDV against damping at the
+    student's speed) and their bootstrap 95% intervals; reports written to ``out_dir``."""
+    from .evaluate import comparison_table, evaluate, paired_comparison, speed_matched_baselines
+
+    print(f"evaluating the student, damping and damping at the student's speed on grid {grid!r}…", flush=True)
+    student = evaluate(str(model), grid, name="student")
+    bar = evaluate("damping", grid, name="damping")
+    (matched,) = speed_matched_baselines(student, grid, names=("damping",))
+    for r in (student, bar, matched):
+        r.write(out_dir)
+    lines = [comparison_table([student, bar, matched]), ""]
+    against_bar, against_matched = paired_comparison(student, bar), paired_comparison(student, matched)
+
+    def cell(stat, fmt):
+        return f"{fmt(stat['estimate'])} [{fmt(stat['low'])}, {fmt(stat['high'])}]"
+
+    if against_bar is not None and against_matched is not None:
+        percent = lambda v: f"{100 * v:+.0f}%"  # noqa: E731
+        lines += [f"return / damping's: {cell(against_bar['return'], '{:.3f}'.format)}; against "
+                  f"{matched.controller}: bow A1/10 {cell(against_matched['bow'], percent)}, crew VDV "
+                  f"{cell(against_matched['vdv'], percent)} (paired by sea, bootstrap 95% intervals); "
+                  f"terminations {student.overall['terminations']}"]
+    return {"text": "\n".join(lines), "as_dict": [r.as_dict() for r in (student, bar, matched)]}
