@@ -48,16 +48,18 @@ class Job:
         return [*self.argv, "--results", self.path]
 
 
-def _evaluate(controller: str, *extra: str, shifted: bool = False) -> Job:
+def _evaluate(controller: str, *extra: str, shift: int = 0) -> Job:
     stem = f"evaluate_{controller.replace(':', '_').replace('-', '_')}"
-    if shifted:  # the same grid with every seed shifted by SEED_SHIFT (seeds no model was chosen on)
-        return Job(f"{stem}_shifted", ("evaluate", "--controller", controller, "--grid", "standard", *extra,
-                                       "--seed-offset", str(SEED_SHIFT)))
+    if shift:  # the same grid with every seed shifted (seeds no model was trained or tuned on)
+        return Job(f"{stem}_seeds{shift}", ("evaluate", "--controller", controller, "--grid", "standard", *extra,
+                                            "--seed-offset", str(shift)))
     return Job(stem, ("evaluate", "--controller", controller, "--grid", "standard", *extra))
 
 
-SEED_SHIFT = 4271
-"""The shifted grid's seed offset: fixed before any model was evaluated on it, never used to choose one."""
+SEED_SHIFTS = (4271, 8111)
+"""The shifted grids' seed offsets, each fixed before any model ran on it. 4271 was then seen: the first
+students' nose-dive there (Hs 1.5 m, Tp 5 s) is why they got a fifth DAgger round; 8111 was seen by no
+decision."""
 DISTILLED = ("distil_standard", "distil_instrumented", "distil_privileged")
 """The shipped students of `planing-env distil`, one per track (planing_env/agents/zoo/<name>/)."""
 
@@ -81,9 +83,9 @@ JOBS: tuple[Job, ...] = (
     _evaluate("zoo:ppo_preview", "--speed-matched"),
     _evaluate("zoo:sac", "--speed-matched"),
     *(_evaluate(f"zoo:{name}", "--speed-matched") for name in DISTILLED),
-    _evaluate("zoo:distil_standard", "--speed-matched", shifted=True),
-    _evaluate("zoo:distil_instrumented", "--speed-matched", shifted=True),
-    _evaluate("damping", shifted=True),
+    *(_evaluate(f"zoo:{name}", "--speed-matched", shift=k) for k in SEED_SHIFTS
+      for name in ("distil_standard", "distil_instrumented")),
+    *(_evaluate("damping", shift=k) for k in SEED_SHIFTS),
     _evaluate("fixed"),
     _evaluate("pi"),
     _evaluate("damping"),
