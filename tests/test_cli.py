@@ -162,7 +162,7 @@ def test_evaluate_speed_matched_results_file(capsys, tmp_path):
     names = [r["controller"] for r in doc["data"]["results"]]
     assert names[0] == "fixed" and names[1].startswith("pi@") and names[2].startswith("damping@")
     table = render_results({"evaluate_fixed": doc})
-    assert table.count("\n| ") == 4 and "`smoke` grid v1 (1 run of 30 s" in table
+    assert table.count("\n| ") == 4 and "`smoke` grid v1, model `PlaningHull-v2` (1 run of 30 s" in table
 
 
 def test_compile_loads_every_env_kernel_and_names_the_cache(capsys):
