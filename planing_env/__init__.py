@@ -9,6 +9,10 @@ from ._version import __version__ as __version__  # the public attribute; define
 
 ENV_IDS = ("PlaningHull-v2", "PlaningHullRegular-v2", "PlaningHull-v1", "PlaningHullRegular-v1", "PlaningHull-v0",
            "PlaningHullRegular-v0")
+LATEST_ENV_ID = ENV_IDS[0]
+"""The newest irregular-sea id: what training, the benchmark and RLlib run unless told otherwise."""
+UNRECORDED_ENV_ID = "PlaningHull-v1"
+"""The model of a result file that names none (written before -v2, when everything ran -v1)."""
 
 
 def register_envs() -> None:

@@ -13,15 +13,15 @@ import math
 import sys
 import time
 
-from . import ENV_IDS, speed_loss, validation, validity
+from . import ENV_IDS, LATEST_ENV_ID, speed_loss, validation, validity
 from ._version import __version__
 from .added_resistance import MODELS
-from .models import LATEST_MODEL, add_model_argument, model_version
+from .models import add_model_argument, model_version
 from .spectra import SPECTRUM_NAMES
 from .units import HOUR_S, NAUTICAL_MILE_M
 
 IRREGULAR_ENV_IDS = tuple(e for e in ENV_IDS if e.startswith("PlaningHull-"))
-BENCHMARK_ENV_ID = f"PlaningHull-{LATEST_MODEL}"  # = agents.evaluate.BENCHMARK_ENV_ID (a test holds them equal)
+BENCHMARK_ENV_ID = LATEST_ENV_ID  # the same as agents.evaluate.BENCHMARK_ENV_ID, without importing the agents
 
 
 class CliError(Exception):

@@ -37,12 +37,12 @@ import functools
 
 import numpy as np
 
-from . import ENV_IDS
+from . import ENV_IDS, LATEST_ENV_ID
 from .envs.config import config_for_id
 from .envs.vector import PlaningHullVectorEnv
 
 
-def rllib_env_name(env_id: str = ENV_IDS[0]) -> str:
+def rllib_env_name(env_id: str = LATEST_ENV_ID) -> str:
     """The name under which :func:`register_rllib_envs` registers a planing-env id with RLlib (Tune's
     registry): ``planing_env/<id>``, distinct from the Gymnasium id, so that an unregistered name fails
     instead of silently building the plain vector env with unfolded seeds."""
@@ -71,7 +71,7 @@ class RLlibPlaningVectorEnv(PlaningHullVectorEnv):
         return super().reset(seed=seed, options=options)
 
 
-def make_rllib_env(env_config, env_id: str = ENV_IDS[0]) -> RLlibPlaningVectorEnv:
+def make_rllib_env(env_config, env_id: str = LATEST_ENV_ID) -> RLlibPlaningVectorEnv:
     """RLlib env creator: the native vector env of ``num_envs`` hulls (RLlib adds ``num_envs`` to the env
     config in ``vector_entry_point`` mode). Other keys of ``env_config`` are config changes
     (``episode_s=20.0``, ``hs_range_m=(0.5, 1.0)``, ...) on the default config of ``env_id``, or ``config``,
@@ -108,7 +108,7 @@ def observation_filter(env=None, spaces=None, device=None):
     return MeanStdFilter()
 
 
-def ppo_config(env_id: str = ENV_IDS[0], *, num_env_runners: int = 2, num_envs_per_env_runner: int = 4,
+def ppo_config(env_id: str = LATEST_ENV_ID, *, num_env_runners: int = 2, num_envs_per_env_runner: int = 4,
                seed: int = 0, train_batch_size: int | None = None, minibatch_size: int = 256, num_epochs: int = 5,
                lr: float = 3e-4, hidden: tuple[int, ...] = (64, 64), num_cpus_per_env_runner: float = 1.0,
                **env_changes):

@@ -24,6 +24,7 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+from planing_env import UNRECORDED_ENV_ID
 from planing_env.results import read_results
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -418,7 +419,7 @@ def render_goal(docs: dict) -> str:
     undated = False
     for results in files:
         agent = results[0]
-        matched = next((r for r in results[1:] if r["controller"].startswith("damping@")), None)
+        matched = _damping_at_speed(results)
         if matched is None:
             continue
         track = agent.get("track", "standard")
@@ -497,7 +498,7 @@ def render_ladder(docs: dict) -> str:
     present = [(stems[k], docs[k]) for k in stems if k in docs]
     if not present:
         return "(No distilled agent's result file yet: `planing-env distil`, then `python -m tools.zoo`.)"
-    model = base["data"].get("env_id", "PlaningHull-v1")
+    model = base["data"].get("env_id", UNRECORDED_ENV_ID)
     lines = [f"The ladder of information on the `standard` grid, model `{model}` "
              f"({_dates([d for _, d in present] + [base])}; from the result files of the results table above). "
              "Return / damping's: against `damping` at its own 30 kn target; bow A1/10 and crew VDV in brackets: "
@@ -507,7 +508,8 @@ def render_ladder(docs: dict) -> str:
              row("damping (the bar)", "standard", base["data"], bar)]
     for (track, controller), doc in present:
         results = doc["data"]["results"]
-        matched = next((r["overall"] for r in results[1:] if r["controller"].startswith("damping@")), None)
+        matched = _damping_at_speed(results)
+        matched = matched and matched["overall"]
         lines.append(row(_display_name(controller), track, results[0], bar, matched))
     oracle = docs.get("evaluate_mpc_oracle")
     if oracle is not None:
@@ -534,7 +536,7 @@ def render_zoo(docs: dict) -> str:
         info = json.loads(path.read_text())
         name = path.parent.name
         changes = {k: tuple(v) if isinstance(v, list) else v for k, v in (info.get("config_changes") or {}).items()}
-        track = track_of(object(), config_for_id("PlaningHull-v2", **changes))
+        track = track_of(None, config_for_id(info["env_id"], **changes))
         method = info.get("method", "reinforcement learning")
         if method == "distil":
             d = info["distillation"]
@@ -552,11 +554,16 @@ def render_zoo(docs: dict) -> str:
     return "\n".join(lines)
 
 
+def _damping_at_speed(results: list[dict]) -> dict | None:
+    """The `damping@<speed>` report of a `--speed-matched` file (damping holding the agent's speed)."""
+    return next((r for r in results[1:] if r["controller"].startswith("damping@")), None)
+
+
 def _grid_key(report: dict, seeds: bool = False) -> tuple:
     """The grid a report ran (name, version, model; with ``seeds`` its seed offset too): reports compare
     only on the same key (files without a model are -v1's)."""
     g = report.get("grid", {})
-    key = g.get("name"), g.get("version"), report.get("env_id", "PlaningHull-v1")
+    key = g.get("name"), g.get("version"), report.get("env_id", UNRECORDED_ENV_ID)
     return (*key, report.get("seed_offset", 0)) if seeds else key
 
 

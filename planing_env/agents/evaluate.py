@@ -19,14 +19,15 @@ from pathlib import Path
 
 import numpy as np
 
+from .. import LATEST_ENV_ID, UNRECORDED_ENV_ID
 from ..controllers import CONTROLLERS, Policy, make_controller
 from ..envs import KNOT, PlaningEnvConfig, PlaningHullEnv
-from ..envs.config import LATEST_VERSION, config_for_id
+from ..envs.config import config_for_id
 from ..envs.observation import CONFIG_FIELDS
 from .stats import interquartile_mean, paired_bootstrap, paired_runs
 
 EVAL_SEED_BASE = 10_000
-BENCHMARK_ENV_ID = f"PlaningHull-v{LATEST_VERSION}"
+BENCHMARK_ENV_ID = LATEST_ENV_ID
 """The env id (its model, reward and observation defaults) the benchmark runs on unless told otherwise."""
 ORACLE_NAME = "mpc-oracle"  # the perfect-information reference (agents.oracle): plans on the env's own state
 
@@ -239,7 +240,7 @@ class EvaluationReport:
     overall: dict = field(default_factory=dict)
     track: str = "standard"
     runs: list = field(default_factory=list)  # one dict of RUN_FIELDS per run (absent from older result files)
-    env_id: str = "PlaningHull-v1"  # the model the grid ran on (absent from result files made before -v2: -v1's)
+    env_id: str = UNRECORDED_ENV_ID  # the model the grid ran on (absent from result files made before -v2)
 
     def as_dict(self) -> dict:
         return {"controller": self.controller, "grid": self.grid, "env_id": self.env_id,
@@ -569,7 +570,7 @@ def learning_curves(run_dirs, baselines=("damping", ORACLE_NAME), grid: Grid = C
 def learning_curves_text(result: dict) -> str:
     g = result["grid"]
     runs = len(g["hs_m"]) * len(g["tp_s"]) * len(g["seeds"])
-    model = result.get("env_id", "PlaningHull-v1")  # files before the -v2 benchmark ran on -v1
+    model = result.get("env_id", UNRECORDED_ENV_ID)
     lines = [f"Learning curves on grid `{g['name']}`, model `{model}` ({runs} runs of {g['duration_s']:g} s: Hs "
              + ", ".join(f"{h:g}" for h in g["hs_m"]) + " m × Tp " + ", ".join(f"{t:g}" for t in g["tp_s"])
              + f" s, seed {', '.join(str(s) for s in g['seeds'])}: training-side seeds no run trained on).", "",

@@ -337,10 +337,10 @@ def add_arguments(p) -> None:
     from .. import validity
 
     p.add_argument("--algo", choices=("ppo", "sac", "td3", "tqc"), default="ppo")
-    from .. import ENV_IDS
+    from .. import ENV_IDS, LATEST_ENV_ID
 
-    p.add_argument("--env", default=ENV_IDS[0], choices=ENV_IDS,
-                   help=f"the env id to train on (default {ENV_IDS[0]}, the newest)")
+    p.add_argument("--env", default=LATEST_ENV_ID, choices=ENV_IDS,
+                   help=f"the env id to train on (default {LATEST_ENV_ID}, the newest)")
     p.add_argument("--timesteps", type=int, default=None, help="default: the YAML's n_timesteps")
     p.add_argument("--n-envs", type=int, default=None, help="default: the YAML's n_envs")
     p.add_argument("--seed", type=int, default=0)

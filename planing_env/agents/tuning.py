@@ -44,10 +44,10 @@ def score(name: str, gains: dict, config=None) -> float:
     Runs the evaluation protocol's own loop (:func:`planing_env.agents.evaluate.evaluate`) on tuning
     grids, so tuning and evaluation cannot differ in anything but the seas and seeds.
     """
-    from ..envs.config import LATEST_VERSION, config_for_version
-    from .evaluate import Grid, evaluate
+    from ..envs.config import config_for_id
+    from .evaluate import BENCHMARK_ENV_ID, Grid, evaluate
 
-    config = config or config_for_version(LATEST_VERSION)
+    config = config or config_for_id(BENCHMARK_ENV_ID)  # the benchmark's own model
     base = dict(TUNED_GAINS.get(name, {}))
     base.update(gains)
     returns = []
