@@ -116,7 +116,10 @@ class Controller:
 
     @property
     def name(self) -> str:
-        return type(self).__name__
+        """The name :func:`make_controller` builds it by (``"damping"``), else (a class outside
+        :data:`CONTROLLERS`, e.g. a user's subclass) the class name; reports label the controller by it."""
+        cls = type(self)
+        return next((name for name, registered in CONTROLLERS.items() if registered is cls), cls.__name__)
 
 
 @dataclass

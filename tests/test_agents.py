@@ -83,6 +83,19 @@ def test_evaluation_is_deterministic_and_the_grid_is_versioned():
     assert c.controller == "callable"
 
 
+def test_a_controller_given_by_name_is_reported_by_that_name():
+    # Without name=, the report names the controller by the registry name it was given (once it said
+    # "DampingController", the class name).
+    assert evaluate("damping", "smoke").controller == "damping"
+    config = PlaningEnvConfig()
+    assert {name: make_controller(name, config).name for name in CONTROLLERS} == {n: n for n in CONTROLLERS}
+
+    class MyDamping(CONTROLLERS["damping"]):  # a user's subclass, outside the registry: its class name
+        pass
+
+    assert MyDamping(config=config).name == "MyDamping"
+
+
 def test_bad_controller_and_grid_raise(capsys):
     with pytest.raises(ValueError, match="controller"):
         evaluate("autopilot", TINY)

@@ -127,7 +127,7 @@ def test_train_sac(tmp_path):
     assert s["timesteps"] == 3000
     assert (tmp_path / "sac_model.zip").stat().st_size > 10_000
     assert (tmp_path / "vecnormalize.pkl").is_file()
-    assert set(s["policies"]) == {"SAC", "DampingController"}
+    assert set(s["policies"]) == {"SAC", "damping"}  # the controller by its registry name
     for policy in s["policies"].values():
         assert len(policy["episodes"]) == 2
         assert [e["seed"] for e in policy["episodes"]] == s["seeds"]
