@@ -175,6 +175,24 @@ def run_extension_hooks(hook_name: str, register) -> None:
             hook(register)
 
 
+def check_registration(item, row_type: type, names, *, frozen: bool, param: str, noun: str, table: str,
+                       hook_name: str) -> None:
+    """The guard of a table's registration function (``register_actuator``, ``register_channel``): the table
+    still open (``frozen`` false, else RuntimeError naming the hook to register from), ``item`` (the
+    function's parameter ``param``) a ``row_type``, its ``name`` not among ``names`` (else ValueError)."""
+    if frozen:
+        raise RuntimeError(f"the {table} table is frozen (the package is imported): register {_a(noun)} from "
+                           f"an extension module named in ${EXTENSIONS_ENV} ({hook_name}(register))")
+    if not isinstance(item, row_type):
+        raise ValueError(f"{param} must be {_a(row_type.__name__)}, got {type(item).__name__}")
+    if item.name in names:
+        raise ValueError(f"{noun} {item.name!r} is in the table already")
+
+
+def _a(word: str) -> str:
+    return f"{'an' if word[0].lower() in 'aeiou' else 'a'} {word}"
+
+
 def source_hash(root: Path = PACKAGE_DIR, *, extensions: bool = True) -> str:
     """16 hex digits of the SHA-256 of the compiled sources (paths and bytes), the extension modules'
     sources (:func:`extension_modules`) and the numba version."""

@@ -48,7 +48,7 @@ from dataclasses import dataclass, field, fields
 
 import numpy as np
 
-from ._compile import jit, run_extension_hooks
+from ._compile import check_registration, jit, run_extension_hooks
 
 # How a parameter scales under Froude scaling by a length ratio λ (force ∝ ρ λ³, time ∝ √λ); each is the
 # sequence of operations froude_scaled has always applied, so the scaled numbers are unchanged.
@@ -411,13 +411,8 @@ def register_actuator(row: ActuatorRow) -> None:
     (the table frozen), a registration raises RuntimeError.
     """
     global ACTUATOR_TABLE
-    if _frozen:
-        raise RuntimeError("the actuator table is frozen (the package is imported): register an actuator from "
-                           "an extension module named in $PLANING_ENV_EXTENSIONS (register_actuators(register))")
-    if not isinstance(row, ActuatorRow):
-        raise ValueError(f"row must be an ActuatorRow, got {type(row).__name__}")
-    if row.name in (r.name for r in ACTUATOR_TABLE):
-        raise ValueError(f"actuator {row.name!r} is in the table already")
+    check_registration(row, ActuatorRow, [r.name for r in ACTUATOR_TABLE], frozen=_frozen, param="row",
+                       noun="actuator", table="actuator", hook_name="register_actuators")
     ACTUATOR_TABLE = (*ACTUATOR_TABLE, row)
 
 

@@ -137,3 +137,40 @@ def test_an_extra_observation_channel_is_seen_everywhere(extended):
     assert extended["doc_rows"] == ["| 12 | interceptor blade height | 0 | 0.02 | m |",
                              "| then 1 | time since reset (optional, with the sea state) | 0 | 10⁴ | s |"]
     assert extended["observation_fields"] == list(CONFIG_FIELDS) and "observe_sea_state" in CONFIG_FIELDS
+
+
+
+# The tables' registration guards (one helper, planing_env._compile.check_registration), each message naming
+# its own function's parameter and table.
+GUARDS = {
+    "actuator": ("register_actuator", "ACTUATOR_TABLE",
+                 "the actuator table is frozen (the package is imported): register an actuator from an extension "
+                 "module named in $PLANING_ENV_EXTENSIONS (register_actuators(register))",
+                 "row must be an ActuatorRow, got str", "actuator 'throttle' is in the table already"),
+    "observation": ("register_channel", "OBSERVATION_TABLE",
+                    "the observation table is frozen (the package is imported): register a channel from an "
+                    "extension module named in $PLANING_ENV_EXTENSIONS (register_channels(register))",
+                    "channel must be a Channel, got str", "channel 'speed_mps' is in the table already"),
+}
+
+
+@pytest.mark.parametrize("table", sorted(GUARDS))
+def test_a_registration_when_frozen_or_of_a_wrong_or_known_row_raises_naming_it(table, monkeypatch):
+    from planing_env import actuators
+    from planing_env.envs import observation
+
+    module = actuators if table == "actuator" else observation
+    function, table_name, frozen, wrong, known = GUARDS[table]
+    register, before = getattr(module, function), getattr(module, table_name)
+    row = before[0]  # a row of the table: its name is taken
+    with pytest.raises(RuntimeError) as err:  # the package is imported: the table is frozen
+        register(row)
+    assert str(err.value) == frozen
+    monkeypatch.setattr(module, "_frozen", False)  # as inside an extension's hook
+    with pytest.raises(ValueError) as err:
+        register("throttle")
+    assert str(err.value) == wrong
+    with pytest.raises(ValueError) as err:
+        register(row)
+    assert str(err.value) == known
+    assert getattr(module, table_name) is before  # nothing registered

@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._compile import jit, run_extension_hooks
+from .._compile import check_registration, jit, run_extension_hooks
 from ..actuators import ACTUATOR_TABLE, AF_HIGH, AF_LOW, N_ACTUATORS, actuator_rows
 from ..forces import ramp_factor
 from ..layout import CH_ACC_BOW, CH_ACC_CG, S_ACT, S_PITCH, S_Q, S_U, S_W, S_X, S_Z
@@ -293,14 +293,9 @@ def register_channel(channel: Channel, *, before: str = "history") -> None:
     (``$PLANING_ENV_EXTENSIONS``, read when this module is imported; see
     :func:`planing_env.actuators.register_actuator`)."""
     global OBSERVATION_TABLE
-    if _frozen:
-        raise RuntimeError("the observation table is frozen (the package is imported): register a channel from "
-                           "an extension module named in $PLANING_ENV_EXTENSIONS (register_channels(register))")
-    if not isinstance(channel, Channel):
-        raise ValueError(f"channel must be a Channel, got {type(channel).__name__}")
     names = [c.name for c in OBSERVATION_TABLE]
-    if channel.name in names:
-        raise ValueError(f"channel {channel.name!r} is in the table already")
+    check_registration(channel, Channel, names, frozen=_frozen, param="channel", noun="channel",
+                       table="observation", hook_name="register_channels")
     k = names.index(before)
     OBSERVATION_TABLE = (*OBSERVATION_TABLE[:k], channel, *OBSERVATION_TABLE[k:])
 
