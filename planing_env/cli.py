@@ -532,7 +532,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--controller", required=True,
                    help="fixed|pi|damping|seamanship, mpc-oracle (the perfect-information reference), "
                         "zoo:ppo|zoo:sac (shipped models), or PATH.zip (SB3)")
-    p.add_argument("--grid", choices=("smoke", "standard"), default="smoke")
+    p.add_argument("--grid", choices=("smoke", "standard", "rough"), default="smoke",
+                   help="smoke: one short run; standard: the benchmark (24 runs); rough: the safety selection grid "
+                        "(60 runs of Hs 1.5 m, Tp 5 s on training-side seeds)")
     p.add_argument("--seed-offset", type=int, default=0, help="shift every evaluation seed by K")
     p.add_argument("--env", choices=IRREGULAR_ENV_IDS, default=BENCHMARK_ENV_ID,
                    help=f"the model the grid runs on (default {BENCHMARK_ENV_ID}; older ids reproduce older tables)")

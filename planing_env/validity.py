@@ -361,6 +361,11 @@ COMMAND_OPTIONS = {
         "episode_s": (10.0, 3600.0, _CLOSED, _CLOSED, " s", False, ""),
         "average_from_s": (0.0, 3599.0, _CLOSED, _CLOSED, " s", False, "and at least 1 s before the episode's end"),
     },
+    # distil's rollouts: the seas the env draws from (PlaningEnvConfig's hs_range_m and tp_range_s defaults).
+    "distil": {
+        "hs": (0.3, 2.0, _CLOSED, _CLOSED, " m", False, "the env's Hs range"),
+        "tp": (4.5, 7.5, _CLOSED, _CLOSED, " s", False, "the env's Tp range"),
+    },
 }
 """A subcommand's own ranges for its options, over :data:`CLI_OPTIONS`'s."""
 

@@ -57,7 +57,8 @@ EXPENSIVE = {
     "speed-loss": (["speed-loss", "--json"],
                    ["--throttle", "--hs", "--seeds", "--tp", "--episode-s", "--average-from-s"]),
     "distil": (["distil", "--out", "runs/x", "--label-rate", "--json"],
-               ["--rounds", "--episodes", "--episode-s", "--seed", "--candidates", "--horizon-s", "--temperature",
+               ["--rounds", "--episodes", "--episode-s", "--hs", "--tp", "--seed", "--candidates", "--horizon-s",
+                "--temperature",
                 "--residual-scale", "--epochs", "--beta"]),
 }
 

@@ -25,6 +25,7 @@ def test_a_smoke_distillation_learns_loads_evaluates_and_resumes(tmp_path, capsy
     rounds = json.loads((out / "train_info.json").read_text())["distillation"]["rounds"]
     assert [r["round"] for r in rounds] == [0, 1] and rounds[0]["planner_share"] == 1.0
     assert rounds[1]["planner_share"] < 1.0  # round 1 rolls the student out (β = 0.5)
+    assert all(r["wall_s"] > 0 for r in rounds)  # each round's wall time (labels and fit) is recorded
     # DAgger's own test: the student's error on the planner's labels of states it has not trained on
     # (each round's new rollouts, before the fit) falls once it has learnt from round 0.
     before = [sum(r["new_labels_mse_before_fit"]) for r in rounds]
@@ -87,8 +88,10 @@ def test_a_smoke_distillation_learns_loads_evaluates_and_resumes(tmp_path, capsy
     # beside damping and damping holding its speed.
     capsys.readouterr()
     assert main(["distil", "--out", str(tmp_path / "cli"), "--dataset", str(out / D.DATASET), "--rounds", "0",
-                 "--episode-s", "6", "--evaluate", "smoke"]) == 0
+                 "--episode-s", "6", "--hs", "1.0,1.5", "--tp", "5", "--evaluate", "smoke"]) == 0
     text = capsys.readouterr().out
+    recorded = json.loads((tmp_path / "cli" / "train_info.json").read_text())["distillation"]["settings"]
+    assert (recorded["hs_m"], recorded["tp_s"]) == ([1.0, 1.5], [5.0])
     assert "| student | standard |" in text and "| damping | standard |" in text and "| damping@" in text, text
     assert (tmp_path / "cli" / "evaluation" / "student_smoke.json").is_file()
     with pytest.raises(ValueError, match="dataset"):
@@ -154,6 +157,13 @@ def test_only_training_side_seeds_and_valid_settings(tmp_path, capsys):
     for bad in (dict(beta=(1.5,)), dict(residual_scale=0.0), dict(rounds=-1), dict(temperature=-1.0)):
         with pytest.raises(ValueError):
             D.DistilSettings(**bad)
+    # the rollouts' seas: the env's ranges (Hs 0.3–2 m, Tp 4.5–7.5 s), named in the error
+    for key, bad in (("hs_m", (1.0, 2.5)), ("tp_s", (3.0,)), ("hs_m", (float("nan"),))):
+        with pytest.raises(ValueError, match=key):
+            D.DistilSettings(**{key: bad})
+    assert main(["distil", "--out", str(tmp_path), "--hs", "1.0,2.5"]) == 2
+    err = capsys.readouterr().err
+    assert "--hs" in err and "2" in err, err
 
 
 def test_a_smoke_privileged_distillation_observes_the_path_and_evaluates_in_its_own_track(tmp_path):

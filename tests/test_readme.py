@@ -154,3 +154,30 @@ def test_the_validation_tables_say_which_model_they_used():
     assert "model v1." in render_fidelity_waves({"validation": old})
     assert "model v1" in render_fidelity_checks({"validation": old}) and "RK" not in render_fidelity_checks(
         {"validation": old})
+
+
+def test_the_safety_table_pairs_each_controller_with_damping_on_the_same_seas():
+    """Rates with their Wilson interval, the discordant runs against damping counted by sea (not by order),
+    and only the rough grid's files in it (nor any rough file in the results table)."""
+    from tools.readme import render_results, render_safety
+
+    def report(name, ends, grid="rough"):
+        runs = [{"hs_m": 1.5, "tp_s": 5.0, "seed": 3000 + i, "terminated": i in ends, "return": 0.0,
+                 "termination_reason": "nose_dive" if i in ends else None} for i in range(4)]
+        causes = {"nose_dive": len(ends)} if ends else {}
+        return {"controller": name, "track": "standard", "grid": {"name": grid, "version": 1, "hs_m": [1.5],
+                                                                  "tp_s": [5.0], "seeds": [3000], "duration_s": 120.0},
+                "env_id": "PlaningHull-v2", "seed_offset": 0,
+                "overall": {"mean_return": 1.0, "mean_speed_mps": 13.0, "a1_10_bow_g": 5.0, "vdv_crew": 20.0,
+                            "terminations": len(ends), "termination_causes": causes}, "runs": runs}
+
+    other = report("pi", {1, 2})
+    other["runs"] = other["runs"][::-1]  # paired by sea: the order of the runs does not matter
+    docs = {"evaluate_damping_rough": {"data": report("damping", {0, 1}), "date": "2026-12-21"},
+            "evaluate_pi_rough": {"data": other, "date": "2026-12-21"}}
+    text = render_safety(docs)
+    rows = {line.split(" | ")[0][2:]: line for line in text.splitlines() if line.startswith("| ") and "---" not in line}
+    assert "| 2/4 | 50% [15, 85] | 2 nose-dive | — |" in rows["damping"]
+    assert "| 2/4 | 50% [15, 85] | 2 nose-dive | 1 / 1 | +0 [" in rows["pi"]
+    assert render_results(docs) == "(No evaluation result files in docs/results/.)"
+    assert "No damping file" in render_safety({"evaluate_pi_rough": docs["evaluate_pi_rough"]})

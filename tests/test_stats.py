@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from planing_env.agents.evaluate import EVAL_SEED_BASE, EvaluationReport, Grid, evaluate, paired_comparison
-from planing_env.agents.stats import interquartile_mean, paired_bootstrap, paired_runs
+from planing_env.agents.stats import interquartile_mean, paired_bootstrap, paired_runs, wilson_interval
 
 
 def test_the_interval_of_a_paired_mean_difference_covers_it_with_the_analytic_width():
@@ -68,6 +68,22 @@ def test_the_interquartile_mean_drops_the_outer_quarters():
     assert np.mean(returns) < 1000 and interquartile_mean(returns) == 1600.0
     with pytest.raises(ValueError):
         interquartile_mean([])
+
+
+def test_a_rate_has_the_wilson_interval_scipy_gives():
+    """The nose-dive rate's interval against a real peer (scipy's binomtest, method 'wilson'), at k = 0 (not
+    empty: 0 of 60 still allows ~6%), inside and at k = n; bad counts are refused."""
+    from scipy.stats import binomtest
+
+    for k, n in ((0, 60), (7, 60), (13, 60), (3, 24), (24, 24)):
+        ours = wilson_interval(k, n)
+        peer = binomtest(k, n).proportion_ci(0.95, method="wilson")
+        assert ours["rate"] == k / n
+        assert ours["low"] == pytest.approx(peer.low, abs=1e-12) and ours["high"] == pytest.approx(peer.high, abs=1e-12)
+    assert wilson_interval(0, 60)["high"] == pytest.approx(0.0602, abs=1e-4)
+    for bad in ((-1, 10), (11, 10), (1, 0), (1.5, 10)):
+        with pytest.raises(ValueError):
+            wilson_interval(*bad)
 
 
 def test_runs_pair_by_sea_not_by_order():

@@ -49,8 +49,10 @@ class Job:
         return [*self.argv, "--results", self.path]
 
 
-def _evaluate(controller: str, *extra: str, shift: int = 0) -> Job:
+def _evaluate(controller: str, *extra: str, shift: int = 0, grid: str = "standard") -> Job:
     stem = f"evaluate_{controller.replace(':', '_').replace('-', '_')}"
+    if grid != "standard":  # a selection grid (training-side seeds): its own table
+        return Job(f"{stem}_{grid}", ("evaluate", "--controller", controller, "--grid", grid, *extra))
     if shift:  # the same grid with every seed shifted (seeds no model was trained or tuned on)
         return Job(f"{stem}_seeds{shift}", ("evaluate", "--controller", controller, "--grid", "standard", *extra,
                                             "--seed-offset", str(shift)))
@@ -63,6 +65,8 @@ students' nose-dive there (Hs 1.5 m, Tp 5 s) is why they got a fifth DAgger roun
 decision."""
 DISTILLED = ("distil_standard", "distil_instrumented", "distil_privileged")
 """The shipped students of `planing-env distil`, one per track (planing_env/agents/zoo/<name>/)."""
+ROUGH = ("damping", "fixed", "pi", "seamanship", *(f"zoo:{name}" for name in DISTILLED))
+"""The controllers on the rough selection grid (the safety table), damping first: the others pair with it."""
 
 
 # The training runs behind the shipped agents (`planing-env train ... --out runs/<name>`): not in the repository.
@@ -92,6 +96,7 @@ JOBS: tuple[Job, ...] = (
     _evaluate("damping"),
     _evaluate("seamanship"),
     _evaluate("mpc-oracle", "--speed-matched"),
+    *(_evaluate(controller, grid="rough") for controller in ROUGH),
     Job("learning_curves", ("curve", *LEARNING_CURVE_RUNS, "--plot", "docs/images/learning_curves.png"),
         inputs=LEARNING_CURVE_RUNS),
 )
@@ -339,10 +344,71 @@ def _display_name(controller: str) -> str:
     return controller
 
 
-def _evaluation_docs(docs: dict) -> list[dict]:
+def _doc_grid(doc: dict) -> str:
+    """The grid name of an evaluation file (one report, or a --speed-matched file's list of them)."""
+    data = doc["data"]
+    return (data.get("results") or [data])[0].get("grid", {}).get("name", "standard")
+
+
+def _evaluation_docs(docs: dict, grid: str | None = None) -> list[dict]:
+    """The evaluation files on ``grid``; by default those of every grid but the rough selection grid (its
+    training-side seeds have a table of their own)."""
     names = [j.name for j in JOBS if j.name.startswith("evaluate_")]
     extra = sorted(k for k in docs if k.startswith("evaluate_") and k not in names)
-    return [docs[k] for k in names + extra if k in docs]
+    wanted = (lambda g: g != "rough") if grid is None else (lambda g: g == grid)
+    return [docs[k] for k in names + extra if k in docs and wanted(_doc_grid(docs[k]))]
+
+
+def render_safety(docs: dict) -> str:
+    """Nose-dive rates on the rough selection grid with Wilson intervals, each controller paired with damping
+    on the same seas (the runs where one ends and the other does not, and the rate difference's paired
+    bootstrap interval)."""
+    import numpy as np
+
+    from planing_env.agents.evaluate import GRIDS
+    from planing_env.agents.stats import BOOTSTRAP_RESAMPLES, paired_bootstrap, paired_runs, wilson_interval
+    from planing_env.units import KNOT
+
+    files = {(doc["data"].get("results") or [doc["data"]])[0]["controller"]: doc
+             for doc in _evaluation_docs(docs, "rough")}
+    if "damping" not in files:
+        return ("(No damping file on the rough grid: "
+                "`python -m tools.readme --regenerate --only evaluate_damping_rough`.)")
+    g = GRIDS["rough"]
+    base = files["damping"]["data"]
+    model = base.get("env_id", UNRECORDED_ENV_ID)
+    lines = [f"The rough selection grid, model `{model}`: {len(g.seeds)} runs of {g.duration_s:g} s in Hs "
+             f"{g.hs_m[0]:g} m, Tp {g.tp_s[0]:g} s (JONSWAP), training-side seeds {g.seeds[0]}–{g.seeds[-1]} "
+             f"({_dates(list(files.values()))}; `planing-env evaluate --controller <name> --grid rough`). Rate: "
+             "the runs that ended early, with the Wilson 95% interval; against damping: the runs where only this "
+             "controller ended / only damping ended, and the rate difference with its paired bootstrap 95% interval "
+             f"({BOOTSTRAP_RESAMPLES:,} resamples):", "",
+             "| controller | track | ended early | rate [95%] | causes | vs damping: only this / only damping | "
+             "rate − damping's | speed (kn) | bow A1/10 (g) | crew VDV | return |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for controller in [c for c in ROUGH if c in files] + sorted(set(files) - set(ROUGH)):
+        data = files[controller]["data"]
+        report = (data.get("results") or [data])[0]
+        o = report["overall"]
+        runs = report["runs"]
+        ends = sum(r["terminated"] for r in runs)
+        rate = wilson_interval(ends, len(runs))
+        causes = ", ".join(f"{n} {c.replace('_', '-')}" for c, n in (o.get("termination_causes") or {}).items()) or "—"
+        pairs = paired_runs(runs, base["runs"])
+        if controller == "damping" or len(pairs) < 2:
+            versus = difference = "—"
+        else:
+            mine = np.array([a["terminated"] for a, _ in pairs], dtype=float)
+            theirs = np.array([b["terminated"] for _, b in pairs], dtype=float)
+            versus = f"{int(np.sum((mine == 1) & (theirs == 0)))} / {int(np.sum((mine == 0) & (theirs == 1)))}"
+            d = paired_bootstrap(mine, theirs, "difference")
+            difference = f"{100 * d['estimate']:+.0f} [{100 * d['low']:+.0f}, {100 * d['high']:+.0f}] pts"
+        track = report.get("track", "standard")
+        lines.append(f"| {_display_name(controller)} | {track} | {ends}/{len(runs)} | {100 * rate['rate']:.0f}% "
+                     f"[{100 * rate['low']:.0f}, {100 * rate['high']:.0f}] | {causes} | {versus} | {difference} | "
+                     f"{o['mean_speed_mps'] / KNOT:.1f} | {o['a1_10_bow_g']:.2f} | {o['vdv_crew']:.1f} | "
+                     f"{o['mean_return']:.0f} |")
+    return "\n".join(lines)
 
 
 def render_results(docs: dict) -> str:
@@ -634,6 +700,7 @@ TABLES = {
     "results": render_results,
     "goal": render_goal,
     "ladder": render_ladder,
+    "safety": render_safety,
     "zoo": render_zoo,
     "regenerate": render_regenerate,
 }

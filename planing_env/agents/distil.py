@@ -108,6 +108,12 @@ class DistilSettings:
                              f"(evaluation uses ≥ {EVAL_SEED_BASE})")
         if not self.hs_m or not self.tp_s:
             raise ValueError("hs_m and tp_s need at least one sea state each")
+        from ..validity import COMMAND_OPTIONS
+
+        for key, option in (("hs_m", "hs"), ("tp_s", "tp")):
+            low, high = COMMAND_OPTIONS["distil"][option][:2]
+            for value in getattr(self, key):
+                _number(key, value, low, high)
 
     def beta_of(self, round_index: int) -> float:
         return float(self.beta[min(round_index, len(self.beta) - 1)])
@@ -262,7 +268,9 @@ def distil(out_dir: str | Path, settings: DistilSettings | None = None, *, resum
             rms = pickle.load(f).obs_rms
         normaliser = Normaliser(rms.mean, rms.var, rms.count)
     elif len(dataset):  # a dataset without its student (given, or interrupted in round 0): fit it first
+        started = time.perf_counter()
         result = fit(model, dataset.arrays(), settings, seed=settings.seed)
+        result["wall_s"] = round(time.perf_counter() - started, 1)
         normaliser = result.pop("normaliser")
         # The labels' own history (a given dataset's rounds and episodes), then this fit.
         history.append({"round": "fit", "beta": None, "new_labels": 0, **result,
@@ -281,6 +289,7 @@ def distil(out_dir: str | Path, settings: DistilSettings | None = None, *, resum
     try:
         for _ in range(settings.rounds):
             k = dataset.rounds_done
+            started = time.perf_counter()
             beta = 1.0 if normaliser is None else settings.beta_of(k)
             new, ends = [], []
             for e in range(settings.episodes_per_round):
@@ -310,7 +319,7 @@ def distil(out_dir: str | Path, settings: DistilSettings | None = None, *, resum
             entry = {"round": k, "beta": beta, "new_labels": int(len(new_obs)), **result,
                      "new_labels_mse_before_fit": before.tolist(),
                      "planner_share": float(np.mean(np.concatenate([n["planner_acted"] for n in new]))),
-                     "terminations": ends}
+                     "terminations": ends, "wall_s": round(time.perf_counter() - started, 1)}
             history.append(entry)
             _save_student(model, normaliser, config, settings, out, history, len(dataset), checkpoint=True)
             progress.say(f"[distil {settings.observations}] round {k}: {len(new_obs):,} new labels "
@@ -400,6 +409,8 @@ def label_rate(n_candidates: int = 16, horizon_s: float = 3.0, labels: int = 200
 # The command line (`planing-env distil`; the arguments live here to keep cli.py short)
 # --------------------------------------------------------------------------------------------------
 def add_arguments(p) -> None:
+    from ..validity import float_list
+
     d = DistilSettings()
     p.add_argument("--out", required=True, help="run folder: ppo.zip (the student), dataset.npz, checkpoints/")
     p.add_argument("--observations", choices=sorted(OBSERVATION_SETS), default=d.observations,
@@ -410,6 +421,10 @@ def add_arguments(p) -> None:
     p.add_argument("--episodes", type=int, default=d.episodes_per_round,
                    help=f"episodes per round (default {d.episodes_per_round})")
     p.add_argument("--episode-s", type=float, default=d.episode_s, help=f"episode length (s, default {d.episode_s:g})")
+    p.add_argument("--hs", type=float_list, default=list(d.hs_m),
+                   help="the rollouts' significant wave heights (m, comma-separated; default %(default)s)")
+    p.add_argument("--tp", type=float_list, default=list(d.tp_s),
+                   help="the rollouts' peak periods (s, comma-separated; episodes cycle through every Hs × Tp)")
     p.add_argument("--seed", type=int, default=d.seed,
                    help=f"first episode seed (default {d.seed}); all must stay below {EVAL_SEED_BASE}")
     p.add_argument("--beta", default=",".join(f"{b:g}" for b in d.beta),
@@ -443,7 +458,8 @@ def run(args) -> int:
     except ValueError:
         raise ValueError(f"--beta = {args.beta!r}: comma-separated numbers in [0, 1]") from None
     settings = DistilSettings(observations=args.observations, rounds=args.rounds, episodes_per_round=args.episodes,
-                              episode_s=args.episode_s, seed=args.seed, beta=beta, n_candidates=args.candidates,
+                              episode_s=args.episode_s, hs_m=tuple(args.hs), tp_s=tuple(args.tp),
+                              seed=args.seed, beta=beta, n_candidates=args.candidates,
                               horizon_s=args.horizon_s, temperature=args.temperature,
                               residual_scale=args.residual_scale, epochs=args.epochs)
     if args.label_rate:

@@ -27,6 +27,7 @@ from ..envs.observation import CONFIG_FIELDS
 from .stats import interquartile_mean, paired_bootstrap, paired_runs
 
 EVAL_SEED_BASE = 10_000
+ROUGH_SEED_BASE = 3_000  # the rough selection grid's seeds (training side, apart from distil's and curve's)
 BENCHMARK_ENV_ID = LATEST_ENV_ID
 """The env id (its model, reward and observation defaults) the benchmark runs on unless told otherwise."""
 ORACLE_NAME = "mpc-oracle"  # the perfect-information reference (agents.oracle): plans on the env's own state
@@ -56,6 +57,10 @@ GRIDS = {
     # v2 (planing-env 0.2, the -v1 model): Hs 1.5 m added, which the v0 model could not survive.
     "standard": Grid("standard", 2, (0.4, 0.7, 1.0, 1.5), (5.0, 6.5), tuple(EVAL_SEED_BASE + i for i in range(3)),
                      120.0),
+    # The selection grid for safety (training-side seeds: models may be chosen on it, the goal is not judged
+    # on it). Every nose-dive of the standard grid v2 so far fell in its steepest sea, Hs 1.5 m, Tp 5 s, where
+    # the grid has 3 runs: 60 runs of that sea resolve a rate of ~10% to about ±8% (Wilson 95% interval).
+    "rough": Grid("rough", 1, (1.5,), (5.0,), tuple(ROUGH_SEED_BASE + i for i in range(60)), 120.0),
 }
 
 METRICS = ("mean_speed_mps", "distance_m", "a1_10_cg_g", "a1_10_bow_g", "wk_rms_crew_m_s2", "vdv_crew_m_s175",
