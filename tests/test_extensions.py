@@ -173,4 +173,10 @@ def test_a_registration_when_frozen_or_of_a_wrong_or_known_row_raises_naming_it(
     with pytest.raises(ValueError) as err:
         register(row)
     assert str(err.value) == known
+    if table == "observation":  # the row to insert before must exist: the error names it and the rows
+        import dataclasses
+
+        fresh = dataclasses.replace(row, name="fresh_channel")
+        with pytest.raises(ValueError, match=r"before = 'nowhere' is not a row of the observation table: one of "):
+            register(fresh, before="nowhere")
     assert getattr(module, table_name) is before  # nothing registered

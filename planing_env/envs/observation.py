@@ -296,6 +296,8 @@ def register_channel(channel: Channel, *, before: str = "history") -> None:
     names = [c.name for c in OBSERVATION_TABLE]
     check_registration(channel, Channel, names, frozen=_frozen, param="channel", noun="channel",
                        table="observation", hook_name="register_channels")
+    if before not in names:
+        raise ValueError(f"before = {before!r} is not a row of the observation table: one of {names}")
     k = names.index(before)
     OBSERVATION_TABLE = (*OBSERVATION_TABLE[:k], channel, *OBSERVATION_TABLE[k:])
 
