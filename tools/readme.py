@@ -65,7 +65,7 @@ students' nose-dive there (Hs 1.5 m, Tp 5 s) is why they got a fifth DAgger roun
 decision."""
 DISTILLED = ("distil_standard", "distil_instrumented", "distil_privileged")
 """The shipped students of `planing-env distil`, one per track (planing_env/agents/zoo/<name>/)."""
-ROUGH = ("damping", "fixed", "pi", "seamanship", *(f"zoo:{name}" for name in DISTILLED))
+ROUGH = ("damping", "fixed", "pi", "seamanship", *(f"zoo:{name}" for name in DISTILLED), "mpc-oracle")
 """The controllers on the rough selection grid (the safety table), damping first: the others pair with it."""
 
 
@@ -386,12 +386,14 @@ def render_safety(docs: dict) -> str:
              "| controller | track | ended early | rate [95%] | causes | vs damping: only this / only damping | "
              "rate − damping's | speed (kn) | bow A1/10 (g) | crew VDV | return |",
              "|---|---|---|---|---|---|---|---|---|---|---|"]
+    summary = []
     for controller in [c for c in ROUGH if c in files] + sorted(set(files) - set(ROUGH)):
         data = files[controller]["data"]
         report = (data.get("results") or [data])[0]
         o = report["overall"]
         runs = report["runs"]
         ends = sum(r["terminated"] for r in runs)
+        summary.append((_display_name(controller), ends, o["mean_return"], o["a1_10_bow_g"]))
         rate = wilson_interval(ends, len(runs))
         causes = ", ".join(f"{n} {c.replace('_', '-')}" for c, n in (o.get("termination_causes") or {}).items()) or "—"
         pairs = paired_runs(runs, base["runs"])
@@ -408,6 +410,25 @@ def render_safety(docs: dict) -> str:
                      f"[{100 * rate['low']:.0f}, {100 * rate['high']:.0f}] | {causes} | {versus} | {difference} | "
                      f"{o['mean_speed_mps'] / KNOT:.1f} | {o['a1_10_bow_g']:.2f} | {o['vdv_crew']:.1f} | "
                      f"{o['mean_return']:.0f} |")
+    safe = [row for row in summary if row[1] == 0]
+    risky = [row for row in summary if row[1] > 0]
+    if safe and risky:
+        best_safe = max(safe, key=lambda row: row[2])
+        above = [row for row in risky if row[2] > best_safe[2]]
+        lines += ["", f"Never ended early: {', '.join(r[0] for r in safe)} (bow A1/10 "
+                      f"{_range([r[3] for r in safe], '{:.1f}')} g); ended early: {', '.join(r[0] for r in risky)} "
+                      f"(bow A1/10 {_range([r[3] for r in risky], '{:.1f}')} g)."]
+        bar = next((r for r in summary if r[0] == "damping"), None)
+        per_grid = len(GRIDS["standard"].seeds)
+        if bar and bar[1]:
+            p = bar[1] / len(files["damping"]["data"]["runs"])
+            lines.append(f"The standard grid holds {per_grid} runs of this sea: a controller with damping's rate here "
+                         f"ends none of them with probability (1 − {p:.3f})^{per_grid} = {(1 - p) ** per_grid:.2f}, "
+                         f"and none on two such grids with {(1 - p) ** (2 * per_grid):.2f}.")
+        if above:
+            lines.append(f"The reward ranks {len(above)} of the controllers that ended early above the best that "
+                         f"never did ({best_safe[0]}, return {best_safe[2]:.0f}): "
+                         + ", ".join(f"{r[0]} {r[2]:.0f} with {r[1]} ended" for r in above) + ".")
     return "\n".join(lines)
 
 
