@@ -410,6 +410,21 @@ def render_safety(docs: dict) -> str:
                      f"[{100 * rate['low']:.0f}, {100 * rate['high']:.0f}] | {causes} | {versus} | {difference} | "
                      f"{o['mean_speed_mps'] / KNOT:.1f} | {o['a1_10_bow_g']:.2f} | {o['vdv_crew']:.1f} | "
                      f"{o['mean_return']:.0f} |")
+    # Where the benchmark's own terminations fell (every file of the other grids on this model).
+    where = {}
+    for doc in _evaluation_docs(docs):
+        for r in doc["data"].get("results") or [doc["data"]]:
+            if r.get("env_id", UNRECORDED_ENV_ID) == model:
+                for run in r.get("runs", []):
+                    if run["terminated"]:
+                        key = (run["hs_m"], run["tp_s"])
+                        where[key] = where.get(key, 0) + 1
+    if where:
+        here = where.get((g.hs_m[0], g.tp_s[0]), 0)
+        others = ", ".join(f"{n} in Hs {hs:g} m, Tp {tp:g} s" for (hs, tp), n in sorted(where.items())
+                           if (hs, tp) != (g.hs_m[0], g.tp_s[0]))
+        lines += ["", f"Of the {sum(where.values())} terminations in the other evaluation files on `{model}`, {here} "
+                      f"fell in this sea{' (' + others + ')' if others else ''}."]
     safe = [row for row in summary if row[1] == 0]
     risky = [row for row in summary if row[1] > 0]
     if safe and risky:

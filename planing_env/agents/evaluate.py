@@ -58,8 +58,8 @@ GRIDS = {
     "standard": Grid("standard", 2, (0.4, 0.7, 1.0, 1.5), (5.0, 6.5), tuple(EVAL_SEED_BASE + i for i in range(3)),
                      120.0),
     # The selection grid for safety (training-side seeds: models may be chosen on it, the goal is not judged
-    # on it). Every nose-dive of the standard grid v2 so far fell in its steepest sea, Hs 1.5 m, Tp 5 s, where
-    # the grid has 3 runs: 60 runs of that sea resolve a rate of ~10% to about ±8% (Wilson 95% interval).
+    # on it). The standard grid's nose-dives on -v2 fell in Hs 1.5 m, nearly all in its steepest sea (Tp 5 s),
+    # where the grid has 3 runs: 60 runs of that sea resolve a rate of ~10% to about ±8% (Wilson 95% interval).
     "rough": Grid("rough", 1, (1.5,), (5.0,), tuple(ROUGH_SEED_BASE + i for i in range(60)), 120.0),
 }
 
