@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from planing_env.agents.evaluate import (
+    CURVE_GRID,
     EVAL_SEED_BASE,
     GRIDS,
     Grid,
@@ -79,6 +80,12 @@ def test_evaluation_is_deterministic_and_the_grid_is_versioned():
     assert GRIDS["smoke"].version == 1 and GRIDS["standard"].version == 2
     assert 1.5 in GRIDS["standard"].hs_m  # grid v2: the rougher sea the v1 model survives
     assert min(GRIDS["standard"].seeds) >= EVAL_SEED_BASE
+    # The rough selection grid: the standard grid's steepest sea on training-side seeds, apart from the curve
+    # grid's and from the first thousands a distillation's episodes use (seed 100 + episode).
+    rough = GRIDS["rough"]
+    assert (rough.hs_m, rough.tp_s) == ((1.5,), (5.0,)) and (1.5, 5.0) in GRIDS["standard"].conditions()
+    assert len(rough.seeds) == 60 and max(rough.seeds) < EVAL_SEED_BASE and min(rough.seeds) >= 3000
+    assert not set(rough.seeds) & set(CURVE_GRID.seeds)
     c = evaluate(lambda obs: np.array([0.3, -1.0]), TINY, name="callable")
     assert c.controller == "callable"
 

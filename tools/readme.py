@@ -434,8 +434,9 @@ def render_safety(docs: dict) -> str:
                       f"{_range([r[3] for r in safe], '{:.1f}')} g); ended early: {', '.join(r[0] for r in risky)} "
                       f"(bow A1/10 {_range([r[3] for r in risky], '{:.1f}')} g)."]
         bar = next((r for r in summary if r[0] == "damping"), None)
-        per_grid = len(GRIDS["standard"].seeds)
-        if bar and bar[1]:
+        standard = GRIDS["standard"]
+        per_grid = len(standard.seeds) * standard.conditions().count((g.hs_m[0], g.tp_s[0]))
+        if bar and bar[1] and per_grid:
             p = bar[1] / len(files["damping"]["data"]["runs"])
             lines.append(f"The standard grid holds {per_grid} runs of this sea: a controller with damping's rate here "
                          f"ends none of them with probability (1 − {p:.3f})^{per_grid} = {(1 - p) ** per_grid:.2f}, "
