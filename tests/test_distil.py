@@ -207,6 +207,16 @@ def test_residual_ppo_starts_from_a_distilled_student(tmp_path):
     with pytest.raises(ValueError, match="residual"):
         train("ppo", init_from=tmp_path / "student", residual="pi", total_timesteps=10, out_dir=tmp_path / "x")
 
+    with pytest.raises(ValueError, match="observation options differ"):  # another observation than the student's
+        train("ppo", init_from=tmp_path / "student", config_changes={"history_s": 0.5}, total_timesteps=10,
+              out_dir=tmp_path / "x")
+    # Fine-tuning in chosen seas: options besides the observation are added to the student's.
+    rough = train("ppo", total_timesteps=64, n_envs=1, out_dir=tmp_path / "rough", progress_bar=False,
+                  tensorboard=False, init_from=tmp_path / "student", progress_every_s=1e9,
+                  config_changes={"hs_range_m": (1.2, 1.8), "tp_range_s": (4.5, 5.5)})
+    recorded = json.loads((tmp_path / "rough" / "train_info.json").read_text())["config_changes"]
+    assert recorded == {"history_s": 1.0, "hs_range_m": [1.2, 1.8], "tp_range_s": [4.5, 5.5]}
+    assert resolve_policy(rough, D.DistilSettings().config()).observation_changes == {"history_s": 1.0}
     path = train("ppo", total_timesteps=256, n_envs=1, out_dir=tmp_path / "ft", progress_bar=False,
                  tensorboard=False, init_from=tmp_path / "student", init_log_std=-1.5, progress_every_s=1e9)
     info = json.loads((tmp_path / "ft" / "train_info.json").read_text())

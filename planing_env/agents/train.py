@@ -131,7 +131,8 @@ def train(
     leaves PyTorch's default).
     ``init_from`` (a run folder or its ``ppo.zip``, e.g. a ``planing-env distil`` student) starts PPO from
     that model's policy: its actor (the mean-action network) and its observation statistics, with its
-    residual, residual scale and observation options (which must agree with any given here); the value
+    residual, residual scale and observation options (which must agree with any given here; other
+    ``config_changes``, e.g. the seas ``hs_range_m``, ``tp_range_s``, are added to them); the value
     network starts fresh and the log standard deviation at ``init_log_std`` (default: the YAML's
     ``log_std_init``), so exploration starts narrower than a fresh policy's.
     """
@@ -170,10 +171,16 @@ def train(
         elif (residual, residual_scale) != (student["residual"], student["residual_scale"]):
             raise ValueError(f"residual = {residual!r} × {residual_scale:g} differs from the init_from model's "
                              f"{student['residual']!r} × {student['residual_scale']}")
-        if config_changes and config_changes != student["config_changes"]:
-            raise ValueError(f"config_changes = {config_changes!r} differ from the init_from model's observation "
-                             f"options {student['config_changes']!r}")
-        config_changes = student["config_changes"] or None
+        # The observation must be the student's; other options (the seas, e.g. hs_range_m) may be added.
+        from ..envs.observation import CONFIG_FIELDS
+
+        given = {k: tuple(v) if isinstance(v, list) else v for k, v in (config_changes or {}).items()}
+        observation = {k: v for k, v in given.items() if k in CONFIG_FIELDS}
+        if observation and observation != student["config_changes"]:
+            raise ValueError(f"config_changes = {config_changes!r}: the observation options differ from the "
+                             f"init_from model's {student['config_changes']!r}")
+        extra = {k: v for k, v in given.items() if k not in CONFIG_FIELDS}
+        config_changes = {**student["config_changes"], **extra} or None
     if init_log_std is not None and not (math.isfinite(init_log_std) and -10.0 <= init_log_std <= 2.0):
         raise ValueError(f"init_log_std = {init_log_std!r} is outside the valid range [-10, 2]")
 
