@@ -81,6 +81,12 @@ def test_a_rate_has_the_wilson_interval_scipy_gives():
         assert ours["rate"] == k / n
         assert ours["low"] == pytest.approx(peer.low, abs=1e-12) and ours["high"] == pytest.approx(peer.high, abs=1e-12)
     assert wilson_interval(0, 60)["high"] == pytest.approx(0.0602, abs=1e-4)
+    # Newcombe (1998, "Two-sided confidence intervals for the single proportion", Stat. Med. 17), Table I,
+    # method 3 (the score interval without continuity correction)
+    for (k, n), (low, high) in {(81, 263): (0.2553, 0.3662), (15, 148): (0.0624, 0.1605), (0, 20): (0.0, 0.1611),
+                                (1, 29): (0.0061, 0.1718)}.items():
+        ours = wilson_interval(k, n)
+        assert (ours["low"], ours["high"]) == (pytest.approx(low, abs=6e-5), pytest.approx(high, abs=6e-5))
     for bad in ((-1, 10), (11, 10), (1, 0), (1.5, 10)):
         with pytest.raises(ValueError):
             wilson_interval(*bad)

@@ -344,10 +344,15 @@ def _display_name(controller: str) -> str:
     return controller
 
 
-def _doc_grid(doc: dict) -> str:
-    """The grid name of an evaluation file (one report, or a --speed-matched file's list of them)."""
+def _reports(doc: dict) -> list[dict]:
+    """An evaluation file's reports: its one report, or a --speed-matched file's list (the agent's first)."""
     data = doc["data"]
-    return (data.get("results") or [data])[0].get("grid", {}).get("name", "standard")
+    return data.get("results") or [data]
+
+
+def _doc_grid(doc: dict) -> str:
+    """The grid name of an evaluation file."""
+    return _reports(doc)[0].get("grid", {}).get("name", "standard")
 
 
 def _evaluation_docs(docs: dict, grid: str | None = None) -> list[dict]:
@@ -369,13 +374,12 @@ def render_safety(docs: dict) -> str:
     from planing_env.agents.stats import BOOTSTRAP_RESAMPLES, paired_bootstrap, paired_runs, wilson_interval
     from planing_env.units import KNOT
 
-    files = {(doc["data"].get("results") or [doc["data"]])[0]["controller"]: doc
-             for doc in _evaluation_docs(docs, "rough")}
+    files = {_reports(doc)[0]["controller"]: doc for doc in _evaluation_docs(docs, "rough")}
     if "damping" not in files:
         return ("(No damping file on the rough grid: "
                 "`python -m tools.readme --regenerate --only evaluate_damping_rough`.)")
     g = GRIDS["rough"]
-    base = files["damping"]["data"]
+    base = _reports(files["damping"])[0]
     model = base.get("env_id", UNRECORDED_ENV_ID)
     lines = [f"The rough selection grid, model `{model}`: {len(g.seeds)} runs of {g.duration_s:g} s in Hs "
              f"{g.hs_m[0]:g} m, Tp {g.tp_s[0]:g} s (JONSWAP), training-side seeds {g.seeds[0]}–{g.seeds[-1]} "
@@ -388,8 +392,7 @@ def render_safety(docs: dict) -> str:
              "|---|---|---|---|---|---|---|---|---|---|---|"]
     summary = []
     for controller in [c for c in ROUGH if c in files] + sorted(set(files) - set(ROUGH)):
-        data = files[controller]["data"]
-        report = (data.get("results") or [data])[0]
+        report = _reports(files[controller])[0]
         o = report["overall"]
         runs = report["runs"]
         ends = sum(r["terminated"] for r in runs)
@@ -413,7 +416,7 @@ def render_safety(docs: dict) -> str:
     # Where the benchmark's own terminations fell (every file of the other grids on this model).
     where = {}
     for doc in _evaluation_docs(docs):
-        for r in doc["data"].get("results") or [doc["data"]]:
+        for r in _reports(doc):
             if r.get("env_id", UNRECORDED_ENV_ID) == model:
                 for run in r.get("runs", []):
                     if run["terminated"]:
@@ -437,7 +440,7 @@ def render_safety(docs: dict) -> str:
         standard = GRIDS["standard"]
         per_grid = len(standard.seeds) * standard.conditions().count((g.hs_m[0], g.tp_s[0]))
         if bar and bar[1] and per_grid:
-            p = bar[1] / len(files["damping"]["data"]["runs"])
+            p = bar[1] / len(base["runs"])
             lines.append(f"The standard grid holds {per_grid} runs of this sea: a controller with damping's rate here "
                          f"ends none of them with probability (1 − {p:.3f})^{per_grid} = {(1 - p) ** per_grid:.2f}, "
                          f"and none on two such grids with {(1 - p) ** (2 * per_grid):.2f}.")
@@ -456,8 +459,7 @@ def render_results(docs: dict) -> str:
         return "(No evaluation result files in docs/results/.)"
     first, matched = [], []
     for doc in files:
-        data = doc["data"]
-        reports = [EvaluationReport(**r) for r in data.get("results", [data])]
+        reports = [EvaluationReport(**r) for r in _reports(doc)]
         reports[0].controller = _display_name(reports[0].controller)
         for r in reports:
             if r.seed_offset:
@@ -616,7 +618,7 @@ def render_ladder(docs: dict) -> str:
         lines.append(row(_display_name(controller), track, results[0], bar, matched))
     oracle = docs.get("evaluate_mpc_oracle")
     if oracle is not None:
-        first = oracle["data"]["results"][0] if "results" in oracle["data"] else oracle["data"]
+        first = _reports(oracle)[0]
         lines.append(row(f"{ORACLE_NAME} (the ceiling)", "perfect information", first, bar))
     return "\n".join(lines)
 

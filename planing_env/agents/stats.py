@@ -83,10 +83,10 @@ def paired_bootstrap(a, b, kind: str = "difference", *, n_resamples: int = BOOTS
 
 def wilson_interval(k: int, n: int, level: float = 0.95) -> dict:
     """A rate k/n (e.g. of nose-dives) with its Wilson score interval (Wilson 1927, "Probable inference, the
-    law of succession, and statistical inference", JASA 22): unlike the normal approximation it stays inside
-    [0, 1] and is not empty at k = 0 (0 of 60 still allows up to 6%). Returns ``{"k", "n", "rate", "low",
-    "high", "level"}``."""
-    from scipy.stats import norm
+    law of succession, and statistical inference", JASA 22; scipy's ``binomtest(...).proportion_ci(method=
+    "wilson")``): unlike the normal approximation it stays inside [0, 1] and is not empty at k = 0 (0 of 60
+    still allows up to 6%). Returns ``{"k", "n", "rate", "low", "high", "level"}``."""
+    from scipy.stats import binomtest
 
     if not (isinstance(n, (int, np.integer)) and n >= 1):
         raise ValueError(f"n = {n!r} must be a positive integer")
@@ -94,12 +94,8 @@ def wilson_interval(k: int, n: int, level: float = 0.95) -> dict:
         raise ValueError(f"k = {k!r} is outside the valid range [0, n = {n}]")
     if not 0.5 <= level < 1.0:
         raise ValueError(f"level = {level!r} is outside the valid range [0.5, 1)")
-    z = float(norm.ppf(0.5 + level / 2.0))
-    p = k / n
-    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
-    half = z / (1 + z * z / n) * np.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
-    return {"k": int(k), "n": int(n), "rate": float(p), "low": float(max(0.0, centre - half)),
-            "high": float(min(1.0, centre + half)), "level": level}
+    ci = binomtest(int(k), int(n)).proportion_ci(level, method="wilson")
+    return {"k": int(k), "n": int(n), "rate": k / n, "low": float(ci.low), "high": float(ci.high), "level": level}
 
 
 def run_key(run: dict) -> tuple:
