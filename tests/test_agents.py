@@ -267,3 +267,14 @@ def test_the_benchmark_runs_on_the_newest_model_and_records_it():
     assert new.overall["mean_speed_mps"] < old.overall["mean_speed_mps"] - 0.05
     matched = speed_matched_baselines(old, grid, names=("damping",))
     assert matched[0].env_id == "PlaningHull-v1"
+
+
+def test_the_cli_offers_every_grid_the_protocol_has():
+    """`evaluate --grid` lists the grids by name without importing the agents: the same names as GRIDS."""
+    import argparse
+
+    from planing_env.cli import build_parser
+
+    sub = next(a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction))
+    grid = next(a for a in sub.choices["evaluate"]._actions if a.dest == "grid")
+    assert sorted(grid.choices) == sorted(GRIDS)
