@@ -394,6 +394,11 @@ def cmd_train(args):
     changes = {"wave_preview_m": tuple(args.wave_preview)} if args.wave_preview else {}
     if args.history_s:
         changes["history_s"] = args.history_s
+    for key, values in (("hs_range_m", args.hs_range), ("tp_range_s", args.tp_range)):
+        if values is not None:
+            if len(values) != 2 or values[0] > values[1]:
+                raise CliError(f"--{key[:2]}-range = {','.join(f'{v:g}' for v in values)}: give LO,HI with LO ≤ HI")
+            changes[key] = tuple(values)
     changes = changes or None
     from .agents.progress import TrainingInterrupted
 

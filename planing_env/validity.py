@@ -311,6 +311,10 @@ DROP_HEIGHT_MAX_M = 100.0
 """A 100 m drop meets the water at 44 m/s, where the Wagner pressure exceeds the water-hammer bound ρ c V."""
 
 _OPEN, _CLOSED = True, False
+ENV_HS_RANGE_M = (0.3, 2.0)
+ENV_TP_RANGE_S = (4.5, 7.5)
+"""The irregular envs' sea ranges since -v1 (``PlaningEnvConfig.hs_range_m``, ``tp_range_s``): the seas the
+command line's training and distillation options may choose from."""
 CLI_OPTIONS = {
     # dest: (low, high, low open, high open, unit, integer, why)
     "speed": (0.0, SPEED_MAX_MPS, _OPEN, _CLOSED, " m/s", False, ""),
@@ -363,8 +367,12 @@ COMMAND_OPTIONS = {
     },
     # distil's rollouts: the seas the env draws from (PlaningEnvConfig's hs_range_m and tp_range_s defaults).
     "distil": {
-        "hs": (0.3, 2.0, _CLOSED, _CLOSED, " m", False, "the env's Hs range"),
-        "tp": (4.5, 7.5, _CLOSED, _CLOSED, " s", False, "the env's Tp range"),
+        "hs": (*ENV_HS_RANGE_M, _CLOSED, _CLOSED, " m", False, "the env's Hs range"),
+        "tp": (*ENV_TP_RANGE_S, _CLOSED, _CLOSED, " s", False, "the env's Tp range"),
+    },
+    "train": {
+        "hs_range": (*ENV_HS_RANGE_M, _CLOSED, _CLOSED, " m", False, "the env's Hs range"),
+        "tp_range": (*ENV_TP_RANGE_S, _CLOSED, _CLOSED, " s", False, "the env's Tp range"),
     },
 }
 """A subcommand's own ranges for its options, over :data:`CLI_OPTIONS`'s."""

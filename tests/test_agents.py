@@ -73,6 +73,19 @@ def test_evaluation_writes_its_outputs_and_the_cli_contract(tmp_path, capsys):
     assert (tmp_path / "damping_smoke_comfort_vs_speed.png").stat().st_size > 5000
 
 
+def test_a_training_side_grid_cannot_be_shifted_onto_the_evaluation_seeds(capsys):
+    last = max(GRIDS["rough"].seeds)
+    valid = EVAL_SEED_BASE - 1 - last
+    for offset in (valid + 1, 7000):
+        with pytest.raises(ValueError, match=rf"seed_offset = {offset} .*valid range \[0, {valid}\]"):
+            evaluate("damping", "rough", seed_offset=offset)
+    assert main(["evaluate", "--controller", "damping", "--grid", "rough", "--seed-offset", "7000"]) == 2
+    assert "evaluation seeds" in capsys.readouterr().err
+    # The evaluation grids shift freely (the goal's unseen offsets), a training-side grid up to its edge.
+    shifted = Grid("one", 1, (1.0,), (5.0,), (last,), 1.0)
+    assert evaluate("damping", shifted, seed_offset=valid).overall["mean_speed_mps"] > 0
+
+
 def test_evaluation_is_deterministic_and_the_grid_is_versioned():
     a = evaluate("pi", TINY)
     b = evaluate("pi", TINY)
@@ -278,3 +291,18 @@ def test_the_cli_offers_every_grid_the_protocol_has():
     sub = next(a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction))
     grid = next(a for a in sub.choices["evaluate"]._actions if a.dest == "grid")
     assert sorted(grid.choices) == sorted(GRIDS)
+    after_distil = next(a for a in sub.choices["distil"]._actions if a.dest == "evaluate")
+    assert sorted(after_distil.choices) == sorted(["none", *GRIDS])
+
+
+def test_train_chooses_its_seas_on_the_command_line(tmp_path, capsys):
+    """`train --hs-range/--tp-range`: the training episodes' seas (e.g. fine-tuning in rough seas), recorded."""
+    out = tmp_path / "rough"
+    assert main(["train", "--timesteps", "300", "--n-envs", "1", "--evaluate", "none", "--no-progress",
+                 "--hs-range", "1.2,1.8", "--tp-range", "5,5.5", "--out", str(out)]) == 0
+    changes = json.loads((out / "train_info.json").read_text())["config_changes"]
+    assert changes["hs_range_m"] == [1.2, 1.8] and changes["tp_range_s"] == [5.0, 5.5]
+    assert main(["train", "--evaluate", "none", "--hs-range", "1.8,1.2", "--out", str(tmp_path / "x")]) == 2
+    assert "--hs-range" in capsys.readouterr().err
+    assert main(["train", "--evaluate", "none", "--tp-range", "3,5", "--out", str(tmp_path / "y")]) == 2
+    assert "--tp-range" in capsys.readouterr().err

@@ -47,7 +47,8 @@ CHEAP = {
 # The expensive commands: a valid call and its numeric options; the work itself is a stub here.
 EXPENSIVE = {
     "train": (["train", "--evaluate", "none"], ["--timesteps", "--n-envs", "--seed", "--history-s",
-                                                "--residual-scale", "--wave-preview", "--init-log-std"]),
+                                                "--residual-scale", "--wave-preview", "--init-log-std",
+                                                "--hs-range", "--tp-range"]),
     "evaluate": (["evaluate", "--controller", "fixed"], ["--seed-offset"]),
     "validate": (["validate", "--quick"], ["--seaway-duration", "--severe-duration"]),
     "curve": (["curve", "runs/x"], []),
@@ -59,7 +60,7 @@ EXPENSIVE = {
     "distil": (["distil", "--out", "runs/x", "--label-rate", "--json"],
                ["--rounds", "--episodes", "--episode-s", "--hs", "--tp", "--seed", "--candidates", "--horizon-s",
                 "--temperature",
-                "--residual-scale", "--epochs", "--beta"]),
+                "--residual-scale", "--epochs", "--beta", "--refit-learning-rate"]),
 }
 
 
@@ -82,7 +83,7 @@ def test_every_numeric_option_of_every_subcommand_is_fuzzed():
     # DistilSettings (both fuzzed above)
     elsewhere = {("equilibrium", "lcg"), ("rao", "lcg"), ("irregular", "lcg"), ("distil", "rounds"),
                  ("distil", "episodes"), ("distil", "candidates"), ("distil", "horizon_s"), ("distil", "temperature"),
-                 ("distil", "epochs")}
+                 ("distil", "epochs"), ("distil", "refit_learning_rate")}
     unchecked = {(name, a.dest) for name, parser in sub.choices.items() for a in parser._actions
                  if a.type in numeric and a.option_strings and a.dest not in in_table}
     assert unchecked == elsewhere

@@ -59,14 +59,23 @@ def test_a_smoke_distillation_learns_loads_evaluates_and_resumes(tmp_path, capsy
 
     # Resume: the dataset grows by a round of new seeds and keeps the old labels as they were.
     old = dict(np.load(out / D.DATASET))
-    D.distil(out, D.DistilSettings(rounds=1, **SMOKE), resume=True)
+    D.distil(out, D.DistilSettings(rounds=1, refit="scratch", **SMOKE), resume=True)
     new = dict(np.load(out / D.DATASET))
     n = len(old["obs"])
     assert len(new["obs"]) > n and int(new["episodes"]) == 9 and int(new["rounds_done"]) == 3
     assert np.array_equal(new["obs"][:n], old["obs"]) and np.array_equal(new["residual"][:n], old["residual"])
     assert set(np.unique(new["episode_seed"][n:])).isdisjoint(np.unique(old["episode_seed"]))
     rounds = json.loads((out / "train_info.json").read_text())["distillation"]["rounds"]
-    assert [r["round"] for r in rounds] == [0, 1, 2]
+    assert [r["round"] for r in rounds] == [0, 1, 2] and rounds[2]["refit"] == "scratch"
+    assert rounds[1]["refit"] == "warm"  # the default
+    # A scratch refit: the resumed round's student is, weight for weight, a new network fitted on the whole
+    # dataset, not the last student nudged.
+    fresh = D.make_student(settings.config(), seed=settings.seed + 2)
+    D.fit(fresh, D.Dataset.load(out / D.DATASET, settings).arrays(), settings, seed=settings.seed + 2)
+    resumed = load_model(out / "ppo.zip")
+    for name, value in fresh.policy.state_dict().items():
+        if name.startswith(("mlp_extractor.policy_net", "action_net")):
+            assert np.array_equal(value.numpy(), resumed.policy.state_dict()[name].numpy()), name
     # `planing-env curve` finds a checkpoint per round, indexed by labels, the last being the final student.
     steps = [s for s, _ in run_checkpoints(out)]
     assert len(steps) == 3 and steps[-1] == len(new["obs"]) and steps == sorted(steps)
@@ -101,6 +110,30 @@ def test_a_smoke_distillation_learns_loads_evaluates_and_resumes(tmp_path, capsy
                  dataset=out / D.DATASET)
 
 
+def test_every_fit_holds_out_the_same_episodes():
+    """An episode is held out in every fit or in none, so a warm refit's held-out error is of states the old
+    student never trained on (a split drawn afresh per fit made it optimistic: the refit kept epoch 0)."""
+    from planing_env.agents.imitation import held_out_episodes
+
+    seeds = np.arange(100, 400)
+    held = held_out_episodes(seeds, 0.1)
+    assert 0.05 < held.mean() < 0.15
+    for n in (30, 100, 250):  # a growing dataset: the first n episodes' split is the whole one's, restricted
+        assert np.array_equal(held_out_episodes(seeds[:n], 0.1), held[:n])
+    assert np.array_equal(held_out_episodes(seeds[::-1], 0.1), held[::-1])  # by seed, not by position
+    assert held_out_episodes(seeds[:2], 0.01).sum() == 1  # too few episodes for the share: one is held out
+
+
+def test_a_fit_that_kept_its_starting_weights_is_said_in_the_progress_line():
+    # Best held-out epoch 0: the refit learnt nothing from the round's labels (a warm refit's trap).
+    assert "WARNING" in D._kept_warning({"best_epoch": 0}, "warm") and "--refit-learning-rate" in \
+        D._kept_warning({"best_epoch": 0}, "warm")
+    assert "WARNING" in D._kept_warning({"best_epoch": 0}, "scratch")
+    assert D._kept_warning({"best_epoch": 3}, "warm") == ""
+    with pytest.raises(ValueError, match="refit"):
+        D.DistilSettings(refit="hot")
+
+
 def test_ctrl_c_keeps_the_dataset_and_the_student(tmp_path, monkeypatch):
     real = D.rollout
     calls = []
@@ -120,7 +153,8 @@ def test_ctrl_c_keeps_the_dataset_and_the_student(tmp_path, monkeypatch):
     assert json.loads((tmp_path / "train_info.json").read_text())["interrupted"] is True
 
 
-def test_ctrl_c_in_a_fit_saves_the_best_weights_with_their_statistics(tmp_path, monkeypatch):
+@pytest.mark.parametrize("refit", D.REFITS)
+def test_ctrl_c_in_a_fit_saves_the_best_weights_with_their_statistics(tmp_path, monkeypatch, refit):
     import pickle
 
     import torch
@@ -135,13 +169,17 @@ def test_ctrl_c_in_a_fit_saves_the_best_weights_with_their_statistics(tmp_path, 
 
     monkeypatch.setattr(torch.optim.Adam, "step", stepping)
     with pytest.raises(TrainingInterrupted):
-        D.distil(tmp_path, D.DistilSettings(rounds=2, **dict(SMOKE, episode_s=2.0, episodes_per_round=2)))
+        D.distil(tmp_path, D.DistilSettings(rounds=2, refit=refit,
+                                            **dict(SMOKE, episode_s=2.0, episodes_per_round=2)))
     data = np.load(tmp_path / D.DATASET)
     assert int(data["episodes"]) == 4 and len(calls) == 35
     with open(tmp_path / "ppo_vecnormalize.pkl", "rb") as f:
         saved = pickle.load(f).obs_rms
-    # The statistics saved are those of the whole dataset the interrupted fit used, not round 0's.
-    assert np.allclose(saved.mean, data["obs"].astype(np.float64).mean(axis=0))
+    if refit == "warm":  # the weights fitted so far, with the statistics of the whole dataset they were fitted on
+        assert np.allclose(saved.mean, data["obs"].astype(np.float64).mean(axis=0))
+    else:  # a fresh student half fitted is not kept: round 0's student, with round 0's statistics
+        first = data["obs"][data["round"] == 0].astype(np.float64)
+        assert len(first) < len(data["obs"]) and np.allclose(saved.mean, first.mean(axis=0))
 
 
 def test_only_training_side_seeds_and_valid_settings(tmp_path, capsys):

@@ -40,6 +40,12 @@ def test_the_main_command_parses_and_its_shipped_labels_exist():
     assert args.dataset.startswith("zoo:") and args.evaluate == "standard"
     labels = Dataset.load(shipped_dataset(args.dataset[4:]), DistilSettings(observations=args.observations))
     assert len(labels) > 10_000 and labels.rounds_done >= 1
+    # The result file the README's line under it is rendered from is written by this very command.
+    from tools.readme import MAIN_COMMAND
+
+    words = line.split("&& planing-env distil ", 1)[1].split()
+    at = words.index("--out")
+    assert tuple(words[:at] + words[at + 2:]) == MAIN_COMMAND
 
 
 def test_documented_cli_commands_parse():
@@ -75,7 +81,8 @@ def test_every_result_file_is_written_by_its_regeneration_command():
         assert re.fullmatch(r"\d{4}-\d\d-\d\d", doc["date"]) and doc["planing_env_version"]
         parser.parse_args(job.full_argv())
         tables = {"equilibrium": "speed_table", "validate": "validation", "bench": "bench", "evaluate": "evaluate",
-                  "reward-sweep": "reward-sweep", "curve": "curve", "drop": "drop_gauge", "speed-loss": "speed_loss"}
+                  "reward-sweep": "reward-sweep", "curve": "curve", "drop": "drop_gauge", "speed-loss": "speed_loss",
+                  "distil": "distil"}
         assert doc["table"] == tables[job.argv[0]]
 
 
@@ -181,3 +188,11 @@ def test_the_safety_table_pairs_each_controller_with_damping_on_the_same_seas():
     assert "| 2/4 | 50% [15, 85] | 2 nose-dive | 1 / 1 | +0 [" in rows["pi"]
     assert render_results(docs) == "(No evaluation result files in docs/results/.)"
     assert "No damping file" in render_safety({"evaluate_pi_rough": docs["evaluate_pi_rough"]})
+    # A safe controller below a risky one: the price per early end that would reverse the ranking is the
+    # return difference over the rate: (1 − (−599)) / (2/4) = 1,200.
+    safe = report("seamanship", set())
+    safe["overall"]["mean_return"] = -599.0
+    docs["evaluate_seamanship_rough"] = {"data": safe, "date": "2026-12-21"}
+    text = render_safety(docs)
+    assert "ranks 2 of the controllers that ended early above the best that never did (seamanship" in text
+    assert "to rank seamanship above each: damping 1,200, pi 1,200 (" in text and "run of making way" in text

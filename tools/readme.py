@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import argparse
 import re
+import shutil
 import subprocess
 import sys
 import time
@@ -40,6 +41,7 @@ class Job:
     argv: tuple[str, ...]
     slow: bool = True
     inputs: tuple[str, ...] = ()  # files the command reads that a fresh clone does not hold (training runs)
+    clean: tuple[str, ...] = ()  # folders the command writes and refuses to overwrite: removed before it runs
 
     @property
     def path(self) -> str:
@@ -68,6 +70,11 @@ DISTILLED = ("distil_standard", "distil_instrumented", "distil_privileged")
 ROUGH = ("damping", "fixed", "pi", "seamanship", *(f"zoo:{name}" for name in DISTILLED), "mpc-oracle")
 """The controllers on the rough selection grid (the safety table), damping first: the others pair with it."""
 
+
+MAIN_COMMAND = ("--dataset", "zoo:distil_standard", "--rounds", "1", "--episodes", "2", "--temperature", "0.1",
+                "--residual-scale", "0.7", "--evaluate", "standard")
+"""The README's main command after ``planing-env distil --out DIR`` (a test holds the two equal)."""
+MAIN_COMMAND_OUT = "runs/readme_main_command"
 
 # The training runs behind the shipped agents (`planing-env train ... --out runs/<name>`): not in the repository.
 LEARNING_CURVE_RUNS = ("runs/ppo_res_s0", "runs/ppo_res_s1", "runs/ppo_res_s2", "runs/ppo_res_preview_s1",
@@ -99,6 +106,7 @@ JOBS: tuple[Job, ...] = (
     *(_evaluate(controller, grid="rough") for controller in ROUGH),
     Job("learning_curves", ("curve", *LEARNING_CURVE_RUNS, "--plot", "docs/images/learning_curves.png"),
         inputs=LEARNING_CURVE_RUNS),
+    Job("main_command", ("distil", "--out", MAIN_COMMAND_OUT, *MAIN_COMMAND), clean=(MAIN_COMMAND_OUT,)),
 )
 """What ``--regenerate`` runs, in this order, each in a fresh process (the benchmark measures peak memory)."""
 
@@ -372,6 +380,7 @@ def render_safety(docs: dict) -> str:
 
     from planing_env.agents.evaluate import GRIDS
     from planing_env.agents.stats import BOOTSTRAP_RESAMPLES, paired_bootstrap, paired_runs, wilson_interval
+    from planing_env.envs.config import config_for_id
     from planing_env.units import KNOT
 
     files = {_reports(doc)[0]["controller"]: doc for doc in _evaluation_docs(docs, "rough")}
@@ -396,7 +405,7 @@ def render_safety(docs: dict) -> str:
         o = report["overall"]
         runs = report["runs"]
         ends = sum(r["terminated"] for r in runs)
-        summary.append((_display_name(controller), ends, o["mean_return"], o["a1_10_bow_g"]))
+        summary.append((_display_name(controller), ends, o["mean_return"], o["a1_10_bow_g"], len(runs)))
         rate = wilson_interval(ends, len(runs))
         causes = ", ".join(f"{n} {c.replace('_', '-')}" for c, n in (o.get("termination_causes") or {}).items()) or "—"
         pairs = paired_runs(runs, base["runs"])
@@ -448,6 +457,18 @@ def render_safety(docs: dict) -> str:
             lines.append(f"The reward ranks {len(above)} of the controllers that ended early above the best that "
                          f"never did ({best_safe[0]}, return {best_safe[2]:.0f}): "
                          + ", ".join(f"{r[0]} {r[2]:.0f} with {r[1]} ended" for r in above) + ".")
+            # The extra cost per early end at which the mean return would put each below the best safe one:
+            # (return − safe return) / rate. Exact for controllers that do not see the reward (their runs are
+            # the same under any reward); a planner that maximises it would plan otherwise.
+            config = config_for_id(model)
+            making_way = config.reward.making_way * g.duration_s * config.control_hz
+            prices = sorted(((r[2] - best_safe[2]) / (r[1] / r[4]), r[0]) for r in above)
+            lines.append(f"An early end would have to cost this much more than the making way it forfeits for the "
+                         f"mean return to rank {best_safe[0]} above each: "
+                         + ", ".join(f"{name} {price:,.0f}" for price, name in prices)
+                         + f" (the return's units; a whole {g.duration_s:g}-s run of making way at the target "
+                           f"speed is {making_way:,.0f}). The planner maximises the reward, so under another it "
+                           "would plan otherwise; the others' runs would be the same.")
     return "\n".join(lines)
 
 
@@ -493,6 +514,47 @@ def render_results(docs: dict) -> str:
 
 def _interval(stat: dict | None, fmt) -> str:
     return "" if stat is None else f" [{fmt(stat['low'])}, {fmt(stat['high'])}]"
+
+
+def render_main_command(docs: dict) -> str:
+    """What the README's main command printed when it was last run: the student against damping (return)
+    and against damping holding its speed (bow A1/10, crew VDV), paired, and where its terminations fell."""
+    from planing_env.units import KNOT
+
+    doc = docs.get("main_command")
+    if doc is None:
+        return "(No result file of the main command: `python -m tools.readme --regenerate --only main_command`.)"
+    d = doc["data"]
+    student, bar, matched = d["results"]
+    against_bar, against_matched = d["comparison"]["against_damping"], d["comparison"]["against_matched"]
+
+    def cell(stat, fmt):
+        return f"{fmt(stat['estimate'])} [{fmt(stat['low'])}, {fmt(stat['high'])}]"
+
+    def percent(v):
+        return f"{100 * v:+.0f}%"
+
+    ends = [r for r in student["runs"] if r["terminated"]]
+    where = {}
+    for r in ends:
+        key = (r["hs_m"], r["tp_s"], r.get("termination_reason") or "ended")
+        where[key] = where.get(key, 0) + 1
+    ended = (", ".join(f"{n} {reason.replace('_', '-')} in Hs {hs:g} m, Tp {tp:g} s"
+                       for (hs, tp, reason), n in sorted(where.items())) if ends else "none")
+    last = d["rounds"][-1]
+    kept = " (it kept its starting weights)" if last.get("best_epoch") == 0 else ""
+    load = (doc.get("machine") or {}).get("load_average")
+    return (f"Last run {doc['date']} (planing-env {doc['planing_env_version']}, {doc['wall_s']:.0f} s of wall time"
+            + (f" at a load of {load[0]:.1f} on {doc['machine']['cpu_count']} cores" if load else "")
+            + f"; `{RESULTS_DIR}/main_command.json`): {d['labels']:,} labels, the round's refit "
+            f"{last.get('refit') or 'warm'} with its best held-out epoch {last.get('best_epoch')}{kept}. On grid "
+            f"`{d['grid']}` ({len(student['runs'])} runs, `{student.get('env_id', UNRECORDED_ENV_ID)}`): return "
+            f"{cell(against_bar['return'], '{:.3f}'.format)} × damping's, speed "
+            f"{student['overall']['mean_speed_mps'] / KNOT:.1f} kn against "
+            f"{bar['overall']['mean_speed_mps'] / KNOT:.1f}; "
+            f"against {matched['controller']} bow A1/10 "
+            f"{cell(against_matched['bow'], percent)}, crew VDV {cell(against_matched['vdv'], percent)} (paired "
+            f"bootstrap 95% intervals); terminations: {ended}.")
 
 
 def render_goal(docs: dict) -> str:
@@ -738,6 +800,7 @@ TABLES = {
     "performance": render_performance,
     "results": render_results,
     "goal": render_goal,
+    "main-command": render_main_command,
     "ladder": render_ladder,
     "safety": render_safety,
     "zoo": render_zoo,
@@ -774,6 +837,8 @@ def regenerate(jobs, root: Path = ROOT, log=print) -> list[tuple[str, float]]:
         if missing:
             log(f"skipping {job.name}: it needs {', '.join(missing)} (training runs; see the README)")
             continue
+        for folder in job.clean:
+            shutil.rmtree(Path(root) / folder, ignore_errors=True)
         argv = job.full_argv()
         log(f"[{time.strftime('%H:%M:%S')}] planing-env {' '.join(argv)}")
         t0 = time.perf_counter()

@@ -39,14 +39,14 @@ from __future__ import annotations
 import json
 import sys
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
 import numpy as np
 
 from ..envs import PlaningEnvConfig, PlaningHullEnv
 from ..envs.config import config_for_id
-from .evaluate import BENCHMARK_ENV_ID, EVAL_SEED_BASE, vecnormalize_path
+from .evaluate import BENCHMARK_ENV_ID, EVAL_SEED_BASE, GRIDS, vecnormalize_path
 from .imitation import FIELDS, Dataset, Normaliser, fit, make_student, student_residual, targets
 
 OBSERVATION_SETS = {
@@ -57,6 +57,17 @@ OBSERVATION_SETS = {
 """Observation options of each track (standard and instrumented: those of the shipped ``zoo:ppo`` /
 ``zoo:ppo_preview``; privileged: the sea on the path every 0.5 s over the planner's default 3 s horizon)."""
 
+REFITS = ("warm", "scratch")
+"""How each DAgger round refits the student on the aggregate dataset. ``warm`` (the default): from the last
+student's weights, with a fresh Adam at ``refit_learning_rate``, keeping the best held-out epoch (epoch 0,
+the student unchanged, included). ``scratch``: a fresh network at ``learning_rate``, as DAgger trains each
+policy on all the data (Ross et al. 2011). Measured on the main command's dataset (45,418 labels) and on
+a rough-sea round's (55,392), the same held-out episodes: warm at 3e-4 lowered the held-out error on both
+(best epochs 6 and 5), warm at 1e-3 kept the student unchanged on the first, and scratch refits depend on
+the network's initial draw (throttle R² 0.29–0.32 against the first fit's 0.40 and the warm refits'
+0.39–0.44). The shipped students were made with warm refits at 1e-3 and a held-out split drawn afresh
+per fit, which made the old weights' held-out error optimistic (they had trained on some of it), so
+their refits could keep epoch 0 and learn nothing (both rough-sea rounds of 2026-12-21 did)."""
 ENV_ID = BENCHMARK_ENV_ID  # students learn on the model they are benchmarked on (the newest)
 ALGO = "ppo"  # the saved model's class and file stem (curve and the zoo find it as a PPO run)
 DATASET = "dataset.npz"
@@ -82,6 +93,8 @@ class DistilSettings:
     batch_size: int = 256
     learning_rate: float = 1e-3
     validation_share: float = 0.1  # held out of every fit (early stopping, and the error reported)
+    refit: str = "warm"  # each round's fit: from the last student ("warm") or a fresh one ("scratch"): REFITS
+    refit_learning_rate: float = 3e-4  # Adam's step in warm refits (learning_rate: the first fit and scratch)
     progress_every_s: float = 15.0
 
     def __post_init__(self):
@@ -98,6 +111,7 @@ class DistilSettings:
         _number("horizon_s", self.horizon_s, 0.05, 600.0)
         _number("residual_scale", self.residual_scale, 1e-6, 2.0)
         _number("learning_rate", self.learning_rate, 1e-9, 1.0)
+        _number("refit_learning_rate", self.refit_learning_rate, 1e-9, 1.0)
         _number("validation_share", self.validation_share, 0.01, 0.5)
         if self.temperature is not None:
             _number("temperature", self.temperature, 1e-9, 1e9)
@@ -108,6 +122,8 @@ class DistilSettings:
                              f"(evaluation uses ≥ {EVAL_SEED_BASE})")
         if not self.hs_m or not self.tp_s:
             raise ValueError("hs_m and tp_s need at least one sea state each")
+        if self.refit not in REFITS:
+            raise ValueError(f"refit = {self.refit!r} is not valid; choose one of {REFITS}")
         from ..validity import COMMAND_OPTIONS
 
         for key, option in (("hs_m", "hs"), ("tp_s", "tp")):
@@ -312,11 +328,23 @@ def distil(out_dir: str | Path, settings: DistilSettings | None = None, *, resum
             before = (np.mean((student_residual(model, normaliser(new_obs)) - new_y) ** 2, axis=0)
                       if normaliser is not None else np.mean((student_residual(model, Normaliser.of(new_obs)(new_obs))
                                                               - new_y) ** 2, axis=0))
-            result = fit(model, dataset.arrays(), settings, seed=settings.seed + k)
+            # A fresh student (scratch) replaces the old one only once its fit is done: Ctrl-C in the fit
+            # keeps the last student with its statistics, not a half-fitted new one.
+            fresh = settings.refit == "scratch" and normaliser is not None
+            student = make_student(config, seed=settings.seed + k) if fresh else model
+            how = settings if fresh or normaliser is None else replace(settings,
+                                                                       learning_rate=settings.refit_learning_rate)
+            try:
+                result = fit(student, dataset.arrays(), how, seed=settings.seed + k)
+            except KeyboardInterrupt as stop:
+                if fresh:
+                    stop.normaliser = normaliser
+                raise
+            model = student
             normaliser = result.pop("normaliser")
             dataset.rounds_done = k + 1
             dataset.save(dataset_path, settings)
-            entry = {"round": k, "beta": beta, "new_labels": int(len(new_obs)), **result,
+            entry = {"round": k, "beta": beta, "new_labels": int(len(new_obs)), "refit": settings.refit, **result,
                      "new_labels_mse_before_fit": before.tolist(),
                      "planner_share": float(np.mean(np.concatenate([n["planner_acted"] for n in new]))),
                      "terminations": ends, "wall_s": round(time.perf_counter() - started, 1)}
@@ -325,7 +353,7 @@ def distil(out_dir: str | Path, settings: DistilSettings | None = None, *, resum
             progress.say(f"[distil {settings.observations}] round {k}: {len(new_obs):,} new labels "
                          f"({len(ends)} rollouts terminated), error of the student on them before the fit "
                          f"{_pair(before)}; fitted on {len(dataset):,}: held-out MSE {_pair(result['held_out_mse'])}, "
-                         f"R² {_pair(result['held_out_r2'])} (throttle, tab)")
+                         f"R² {_pair(result['held_out_r2'])} (throttle, tab){_kept_warning(result, settings.refit)}")
     except KeyboardInterrupt as stop:
         interrupted = True
         normaliser = getattr(stop, "normaliser", normaliser)  # interrupted in a fit: the weights' statistics
@@ -341,6 +369,15 @@ def distil(out_dir: str | Path, settings: DistilSettings | None = None, *, resum
     if interrupted:
         raise TrainingInterrupted(model_path, len(dataset))
     return model_path
+
+
+def _kept_warning(result: dict, refit: str) -> str:
+    """Say so when a fit kept its starting weights (best held-out epoch 0): it learnt nothing."""
+    if result["best_epoch"] != 0:
+        return ""
+    hint = "; a lower --refit-learning-rate, or --refit scratch" if refit == "warm" else ""
+    return (f"; WARNING: no epoch lowered the held-out error, so the fit kept its starting weights (the round "
+            f"learnt nothing from its labels{hint})")
 
 
 def _pair(values) -> str:
@@ -437,13 +474,23 @@ def add_arguments(p) -> None:
     p.add_argument("--residual-scale", type=float, default=d.residual_scale,
                    help="action = damping + scale · π (default 0.5; 1 copies the planner)")
     p.add_argument("--epochs", type=int, default=d.epochs, help="fitting epochs per round")
+    p.add_argument("--refit", choices=REFITS, default=d.refit,
+                   help="each round's fit: from the last student's weights at --refit-learning-rate (warm, the "
+                        "default) or a fresh student on all the labels (scratch)")
+    p.add_argument("--refit-learning-rate", type=float, default=d.refit_learning_rate,
+                   help=f"Adam's learning rate in warm refits (default {d.refit_learning_rate:g}; the shipped "
+                        "students were made with 0.001)")
     p.add_argument("--resume", action="store_true", help="extend the dataset and the student in --out")
     p.add_argument("--dataset", default=None, metavar="PATH|zoo:NAME",
                    help="start from these labels (a dataset.npz of the same observation set, or a shipped one, "
                         "e.g. zoo:distil_standard); with --rounds 0 the student is fitted on them alone")
-    p.add_argument("--evaluate", choices=("none", "smoke", "standard"), default="none",
+    p.add_argument("--evaluate", choices=("none", *GRIDS), default="none",
                    help="then evaluate the student on this grid beside damping and damping holding its speed "
-                        "(same seas; paired differences with bootstrap 95%% intervals)")
+                        "(same seas; paired differences with bootstrap 95%% intervals; rough: the training-side "
+                        "safety grid, for choosing models)")
+    p.add_argument("--results", default=None, metavar="PATH",
+                   help="with --evaluate: also write the evaluation and the run's record as a result file, as the "
+                        "README's main-command line is rendered from (docs/results/main_command.json)")
     p.add_argument("--label-rate", action="store_true",
                    help="only measure the planner's labels per second at these settings and exit")
     p.add_argument("--json", action="store_true")
@@ -461,7 +508,8 @@ def run(args) -> int:
                               episode_s=args.episode_s, hs_m=tuple(args.hs), tp_s=tuple(args.tp),
                               seed=args.seed, beta=beta, n_candidates=args.candidates,
                               horizon_s=args.horizon_s, temperature=args.temperature,
-                              residual_scale=args.residual_scale, epochs=args.epochs)
+                              residual_scale=args.residual_scale, epochs=args.epochs, refit=args.refit,
+                              refit_learning_rate=args.refit_learning_rate)
     if args.label_rate:
         result = label_rate(settings.n_candidates, settings.horizon_s, seed=settings.seed,
                             temperature=settings.temperature, observations=settings.observations)
@@ -469,6 +517,9 @@ def run(args) -> int:
               f"{result['labels_per_s']:.1f} labels/s ({result['n_candidates']} candidates, {result['horizon_s']:g} s "
               f"horizon; {result['labels']} labels in {result['wall_s']:.1f} s)")
         return 0
+    results = getattr(args, "results", None)
+    if results and args.evaluate == "none":
+        raise ValueError("--results writes the student's evaluation: give --evaluate GRID")
     try:
         source = args.dataset
         if source is not None and source.startswith("zoo:"):
@@ -487,6 +538,17 @@ def run(args) -> int:
         result = evaluate_student(model, args.evaluate, Path(args.out) / "evaluation")
         print(json.dumps({"distillation": info["distillation"], "evaluation": result["as_dict"]}) if args.json
               else result["text"])
+        if results:
+            from ..results import write_results
+
+            rounds = [{k: r.get(k) for k in ("round", "refit", "new_labels", "labels", "best_epoch", "held_out_mse",
+                                            "wall_s")} for r in info["distillation"]["rounds"]]
+            write_results(results, "distil", {"model": str(model), "grid": args.evaluate,
+                                              "settings": info["distillation"]["settings"], "rounds": rounds,
+                                              "labels": info["distillation"]["labels"],
+                                              "comparison": result["comparison"], "results": result["as_dict"]},
+                          getattr(args, "_argv", []),
+                          time.perf_counter() - getattr(args, "_start", time.perf_counter()))
     return 0
 
 
@@ -514,4 +576,5 @@ def evaluate_student(model: Path, grid: str, out_dir: Path) -> dict:
                   f"{matched.controller}: bow A1/10 {cell(against_matched['bow'], percent)}, crew VDV "
                   f"{cell(against_matched['vdv'], percent)} (paired by sea, bootstrap 95% intervals); "
                   f"terminations {student.overall['terminations']}"]
-    return {"text": "\n".join(lines), "as_dict": [r.as_dict() for r in (student, bar, matched)]}
+    return {"text": "\n".join(lines), "as_dict": [r.as_dict() for r in (student, bar, matched)],
+            "comparison": {"against_damping": against_bar, "against_matched": against_matched}}

@@ -313,6 +313,11 @@ def evaluate(policy, grid: str | Grid = "smoke", *, seed_offset: int = 0, config
         grid = GRIDS[grid]
     if not isinstance(seed_offset, (int, np.integer)) or seed_offset < 0:
         raise ValueError(f"seed_offset = {seed_offset!r} must be a non-negative integer")
+    if max(grid.seeds) < EVAL_SEED_BASE <= max(grid.seeds) + seed_offset:
+        # A training-side grid (models are chosen on it) must not be moved onto the evaluation seeds.
+        raise ValueError(f"seed_offset = {seed_offset} moves grid {grid.name!r} (training-side seeds "
+                         f"{min(grid.seeds)}–{max(grid.seeds)}) onto the evaluation seeds (≥ {EVAL_SEED_BASE}); "
+                         f"valid range [0, {EVAL_SEED_BASE - 1 - max(grid.seeds)}]")
     if config is None:
         env_id = env_id or BENCHMARK_ENV_ID
         config = config_for_id(env_id)

@@ -148,10 +148,25 @@ def targets(data: dict, settings: FitSettings) -> np.ndarray:
     return np.clip(label, -1.0, 1.0)
 
 
+def held_out_episodes(seeds, share: float) -> np.ndarray:
+    """Which episodes (by seed) every fit holds out: those whose seed's uniform draw u(seed) is below ``share``,
+    so an episode is held out in every fit or in none. A later round's warm refit then starts from weights
+    that never saw its held-out states (with a split drawn afresh per fit, the old student had trained on
+    some of them, its "held-out" error was optimistic and no epoch could beat it: the warm refit kept it).
+    Too few episodes for any draw below ``share``: the one with the least draw."""
+    seeds = np.asarray(seeds, dtype=np.int64)
+    u = np.array([np.random.default_rng([int(s), 0x5EED]).random() for s in seeds])
+    held = u < share
+    if not held.any() and len(seeds):
+        held[np.argmin(u)] = True
+    return held
+
+
 def fit(model, data: dict, settings: FitSettings, seed: int = 0) -> dict:
     """Fit π's mean-action network on the whole dataset by MSE (Adam, minibatches), from its current
-    weights, keeping the epoch with the least error on a held-out share (whole episodes held out, so
-    the error is of states from seas the fit did not see). Returns the fit's figures."""
+    weights, keeping the epoch with the least error on a held-out share (whole episodes held out, the same
+    in every fit: :func:`held_out_episodes`; so the error is of states from seas no fit saw). ``seed``
+    orders the minibatches. Returns the fit's figures."""
     import torch
 
     obs, y = data["obs"], targets(data, settings)
@@ -159,10 +174,8 @@ def fit(model, data: dict, settings: FitSettings, seed: int = 0) -> dict:
         raise ValueError(f"{len(obs)} labels are too few to fit a student")
     normaliser = Normaliser.of(obs)
     x = normaliser(obs)
-    rng = np.random.default_rng(seed)
     seeds = np.unique(data["episode_seed"])
-    held = rng.choice(seeds, size=max(1, int(round(settings.validation_share * len(seeds)))), replace=False)
-    val = np.isin(data["episode_seed"], held)
+    val = np.isin(data["episode_seed"], seeds[held_out_episodes(seeds, settings.validation_share)])
     if val.all() or not val.any():  # a single episode: hold out its last share of steps instead
         val = np.zeros(len(obs), dtype=bool)
         val[-max(1, int(settings.validation_share * len(obs))):] = True

@@ -356,6 +356,11 @@ def add_arguments(p) -> None:
     p.add_argument("--evaluate", choices=("none", "smoke", "standard"), default="standard")
     p.add_argument("--wave-preview", type=validity.float_list, default=None,
                    help="observe the wave elevation at these distances ahead of the stem (m), e.g. 5,10,20,30")
+    p.add_argument("--hs-range", type=validity.float_list, default=None, metavar="LO,HI",
+                   help="the training episodes' significant wave heights (m), drawn uniformly in [LO, HI] "
+                        "(default the env id's, 0.3,2 for -v1/-v2): e.g. 1.2,1.8 to fine-tune in rough seas")
+    p.add_argument("--tp-range", type=validity.float_list, default=None, metavar="LO,HI",
+                   help="the training episodes' peak periods (s), drawn uniformly in [LO, HI] (default the env id's)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--history-s", type=float, default=0.0,
                    help="observe the last S seconds of pitch, heave rate and bow peak acceleration at 10 Hz")

@@ -214,8 +214,8 @@ class PlaningEnvConfig:
     episode_s: float = 120.0
     sea: str = "irregular"
     spectrum: str = "jonswap"
-    hs_range_m: tuple[float, float] = (0.3, 2.0)
-    tp_range_s: tuple[float, float] = (4.5, 7.5)
+    hs_range_m: tuple[float, float] = validity.ENV_HS_RANGE_M
+    tp_range_s: tuple[float, float] = validity.ENV_TP_RANGE_S
     gamma: float | None = 3.3
     n_components: int = 100
     wave_height_range_m: tuple[float, float] = (0.3, 1.0)
