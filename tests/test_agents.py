@@ -306,3 +306,35 @@ def test_train_chooses_its_seas_on_the_command_line(tmp_path, capsys):
     assert "--hs-range" in capsys.readouterr().err
     assert main(["train", "--evaluate", "none", "--tp-range", "3,5", "--out", str(tmp_path / "y")]) == 2
     assert "--tp-range" in capsys.readouterr().err
+
+
+def test_the_learners_normalised_reward_cuts_most_of_a_nose_dives_cost():
+    """SB3's VecNormalize with the shipped -v2 hyperparameters (clip ±10) divides each reward by the std σ of
+    the discounted return; a nose-dive's terminating step (the env's making way forfeited: ~1,700 at 35 s)
+    is then cut to 10 σ. σ measured on a damping episode here (and 46 in a 3 M-step fine-tune's statistics):
+    the learner sees well under half of the cost the benchmark's return charges."""
+    import math
+
+    from planing_env.agents.train import _expression
+
+    clip = _expression(load_hyperparams("ppo", "PlaningHull-v2")["normalize"])["clip_reward"]
+    env = PlaningHullEnv(config=PlaningEnvConfig(episode_s=60.0))  # the -v1/-v2 reward (the same weights)
+    policy = make_controller("damping", env.config)
+    obs, _ = env.reset(seed=77, options={"hs_m": 1.0, "tp_s": 6.5})
+    policy.reset(obs)
+    rewards, done = [], False
+    while not done:
+        obs, reward, te, tr, _ = env.step(policy(obs))
+        rewards.append(reward)
+        done = te or tr
+    ret, acc = [], 0.0
+    for r in rewards:
+        acc = 0.99 * acc + r
+        ret.append(acc)
+    sigma = math.sqrt(np.var(ret[100:]))
+    config = PlaningEnvConfig()
+    cost = (config.max_episode_steps - 35 * 20 + 1) * -config.termination_step_reward
+    assert 1600 < cost < 1800
+    for s in (sigma, 46.0):
+        seen = min(cost / s, clip) * s
+        assert seen < 0.5 * cost, (s, seen, cost)
