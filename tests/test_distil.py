@@ -67,7 +67,7 @@ def test_a_smoke_distillation_learns_loads_evaluates_and_resumes(tmp_path, capsy
     assert set(np.unique(new["episode_seed"][n:])).isdisjoint(np.unique(old["episode_seed"]))
     rounds = json.loads((out / "train_info.json").read_text())["distillation"]["rounds"]
     assert [r["round"] for r in rounds] == [0, 1, 2] and rounds[2]["refit"] == "scratch"
-    assert rounds[1]["refit"] == "warm"  # the default
+    assert rounds[1]["refit"] == "warm" and rounds[0]["refit"] == "scratch"  # the default; a first fit is fresh
     # A scratch refit: the resumed round's student is, weight for weight, a new network fitted on the whole
     # dataset, not the last student nudged.
     fresh = D.make_student(settings.config(), seed=settings.seed + 2)

@@ -332,8 +332,8 @@ def distil(out_dir: str | Path, settings: DistilSettings | None = None, *, resum
             # keeps the last student with its statistics, not a half-fitted new one.
             fresh = settings.refit == "scratch" and normaliser is not None
             student = make_student(config, seed=settings.seed + k) if fresh else model
-            how = settings if fresh or normaliser is None else replace(settings,
-                                                                       learning_rate=settings.refit_learning_rate)
+            warm = not fresh and normaliser is not None  # (a first fit is of a fresh network, at learning_rate)
+            how = replace(settings, learning_rate=settings.refit_learning_rate) if warm else settings
             try:
                 result = fit(student, dataset.arrays(), how, seed=settings.seed + k)
             except KeyboardInterrupt as stop:
@@ -344,7 +344,8 @@ def distil(out_dir: str | Path, settings: DistilSettings | None = None, *, resum
             normaliser = result.pop("normaliser")
             dataset.rounds_done = k + 1
             dataset.save(dataset_path, settings)
-            entry = {"round": k, "beta": beta, "new_labels": int(len(new_obs)), "refit": settings.refit, **result,
+            entry = {"round": k, "beta": beta, "new_labels": int(len(new_obs)),
+                     "refit": "warm" if warm else "scratch", **result,
                      "new_labels_mse_before_fit": before.tolist(),
                      "planner_share": float(np.mean(np.concatenate([n["planner_acted"] for n in new]))),
                      "terminations": ends, "wall_s": round(time.perf_counter() - started, 1)}
