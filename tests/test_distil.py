@@ -202,6 +202,9 @@ def test_only_training_side_seeds_and_valid_settings(tmp_path, capsys):
     assert main(["distil", "--out", str(tmp_path), "--hs", "1.0,2.5"]) == 2
     err = capsys.readouterr().err
     assert "--hs" in err and "2" in err, err
+    # --results writes the evaluation: without one it is refused before any label
+    assert main(["distil", "--out", str(tmp_path), "--results", str(tmp_path / "r.json")]) == 2
+    assert "--evaluate" in capsys.readouterr().err and not (tmp_path / D.DATASET).exists()
 
 
 def test_a_smoke_privileged_distillation_observes_the_path_and_evaluates_in_its_own_track(tmp_path):
