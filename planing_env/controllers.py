@@ -79,6 +79,18 @@ def _throttle_action(throttle: float) -> float:
     return float(np.clip(2.0 * throttle - 1.0, -1.0, 1.0))
 
 
+def _eased_target(target_mps: float, nominal_mps: float, peak_bow_g: float, threshold_g: float,
+                  ease_kn_per_g: float, recover_kn_per_s: float, min_speed_kn: float, dt: float) -> float:
+    """A speed target eased on bow slams (a skipper's rule): down by ``ease_kn_per_g`` knots for every g a
+    bow peak exceeds ``threshold_g``, back up at ``recover_kn_per_s``, within [``min_speed_kn``, nominal]."""
+    excess = peak_bow_g - threshold_g
+    if excess > 0.0:
+        target_mps -= ease_kn_per_g * KNOT * excess
+    else:
+        target_mps += recover_kn_per_s * KNOT * dt
+    return float(np.clip(target_mps, min_speed_kn * KNOT, nominal_mps))
+
+
 def _tab_action(tab_rad: float, tab_max_rad: float) -> float:
     if tab_max_rad <= 0.0:
         return -1.0
@@ -178,18 +190,45 @@ class DampingController(SpeedPI):
     tab = tab₀ + k_q max(θ̇, 0) + k_w max(ẇ_up, 0) + k_θ max(θ − θ₀, 0): tabs can only push the bow
     down, so they act while the bow rises (θ̇ > 0), the boat is lifted (heave rate up) or trims above its
     calm-water trim θ₀ (read at reset).
+
+    ``ease_threshold_g`` (default None: off) eases the speed target on bow slams as ``seamanship`` does
+    (``ease_kn_per_g`` knots per g of a bow peak above it, back at ``ease_recover_kn_per_s``, never below
+    ``ease_min_speed_kn``): a residual student on this base then slows in the seas that slam it.
     """
 
     tab_base_rad: float = math.radians(1.0)
     k_pitch_rate: float = 0.5  # rad of tab per rad/s of pitch rate
     k_heave_rate: float = 0.0  # rad of tab per m/s of upward heave rate
     k_pitch: float = 1.0  # rad of tab per rad of trim above θ₀
+    ease_threshold_g: float | None = None
+    ease_kn_per_g: float = 2.0
+    ease_recover_kn_per_s: float = 0.2
+    ease_min_speed_kn: float = 18.0
     _trim0: float = 0.08
+    _eased_mps: float = 0.0
+
+    def __post_init__(self):
+        if self.ease_threshold_g is not None:
+            from .envs.config import _number
+
+            _number("ease_threshold_g", self.ease_threshold_g, 0.0, 100.0)
+            _number("ease_kn_per_g", self.ease_kn_per_g, 0.0, 100.0)
+            _number("ease_recover_kn_per_s", self.ease_recover_kn_per_s, 0.0, 100.0)
+            _number("ease_min_speed_kn", self.ease_min_speed_kn, 0.0, self.nominal_target_mps / KNOT)
 
     def reset(self, obs=None) -> None:
         super().reset(obs)
         if obs is not None:
             self._trim0 = float(obs[OBS_PITCH])
+        self._eased_mps = self.nominal_target_mps
+
+    def target(self, obs) -> float:
+        if self.ease_threshold_g is None:
+            return self.nominal_target_mps
+        self._eased_mps = _eased_target(self._eased_mps, self.nominal_target_mps, float(obs[OBS_PEAK_BOW]),
+                                        self.ease_threshold_g, self.ease_kn_per_g, self.ease_recover_kn_per_s,
+                                        self.ease_min_speed_kn, self.dt)
+        return self._eased_mps
 
     def tab(self, obs) -> float:
         q = float(obs[OBS_PITCH_RATE])
@@ -220,13 +259,9 @@ class SeamanshipController(SpeedPI):
         self._target = self.nominal_target_mps
 
     def target(self, obs) -> float:
-        nominal = self.nominal_target_mps
-        excess = float(obs[OBS_PEAK_BOW]) - self.threshold_g
-        if excess > 0.0:
-            self._target -= self.ease_kn_per_g * KNOT * excess
-        else:
-            self._target += self.recover_kn_per_s * KNOT * self.dt
-        self._target = float(np.clip(self._target, self.min_speed_kn * KNOT, nominal))
+        self._target = _eased_target(self._target, self.nominal_target_mps, float(obs[OBS_PEAK_BOW]),
+                                     self.threshold_g, self.ease_kn_per_g, self.recover_kn_per_s,
+                                     self.min_speed_kn, self.dt)
         return self._target
 
 

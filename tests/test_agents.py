@@ -338,3 +338,40 @@ def test_the_learners_normalised_reward_cuts_most_of_a_nose_dives_cost():
     for s in (sigma, 46.0):
         seen = min(cost / s, clip) * s
         assert seen < 0.5 * cost, (s, seen, cost)
+
+
+def test_damping_can_ease_its_speed_on_bow_slams_as_seamanship_does():
+    """`ease_threshold_g` (off by default): the speed target drops by ease_kn_per_g knots per g of a bow peak
+    above the threshold and recovers at ease_recover_kn_per_s, never below ease_min_speed_kn; a threshold no
+    peak reaches is plain damping to the bit. The planner's vectorised law refuses it."""
+    from planing_env.agents.oracle import DampingLaw
+    from planing_env.envs.observation import OBS_PEAK_BOW
+    from planing_env.units import KNOT
+
+    config = PlaningEnvConfig(episode_s=30.0)
+    eased = make_controller("damping", config, ease_threshold_g=5.0, ease_kn_per_g=2.0, ease_min_speed_kn=20.0)
+    env = PlaningHullEnv(config=config)
+    obs, _ = env.reset(seed=3, options={"hs_m": 1.0, "tp_s": 5.0})
+    eased.reset(obs)
+    nominal = eased.nominal_target_mps
+    slam = obs.copy()
+    slam[OBS_PEAK_BOW] = 6.5  # 1.5 g over: 3 kn down
+    assert eased.target(slam) == pytest.approx(nominal - 3.0 * KNOT)
+    calm = obs.copy()
+    calm[OBS_PEAK_BOW] = 0.0
+    assert eased.target(calm) == pytest.approx(nominal - 3.0 * KNOT + 0.2 * KNOT * config.dt)
+    slam[OBS_PEAK_BOW] = 50.0
+    assert eased.target(slam) == pytest.approx(20.0 * KNOT)  # the floor
+    # A threshold no bow peak reaches: damping's actions to the bit.
+    plain, never = make_controller("damping", config), make_controller("damping", config, ease_threshold_g=99.0)
+    obs, _ = env.reset(seed=3, options={"hs_m": 1.0, "tp_s": 5.0})
+    plain.reset(obs)
+    never.reset(obs)
+    for _ in range(200):
+        a = plain(obs)
+        assert np.array_equal(a, never(obs))
+        obs, *_ = env.step(a)
+    with pytest.raises(ValueError, match="ease_threshold_g"):
+        make_controller("damping", config, ease_threshold_g=float("nan"))
+    with pytest.raises(ValueError, match="ease_threshold_g"):
+        DampingLaw(config, 2, ease_threshold_g=5.0)

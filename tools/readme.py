@@ -61,12 +61,17 @@ def _evaluate(controller: str, *extra: str, shift: int = 0, grid: str = "standar
     return Job(stem, ("evaluate", "--controller", controller, "--grid", "standard", *extra))
 
 
-SEED_SHIFTS = (4271, 8111)
+SEED_SHIFTS = (4271, 8111, 6353)
 """The shifted grids' seed offsets, each fixed before any model ran on it. 4271 was then seen: the first
 students' nose-dive there (Hs 1.5 m, Tp 5 s) is why they got a fifth DAgger round; 8111 was seen by no
-decision."""
-DISTILLED = ("distil_standard", "distil_instrumented", "distil_privileged")
-"""The shipped students of `planing-env distil`, one per track (planing_env/agents/zoo/<name>/)."""
+choice of a model. 6353 was fixed on 2026-12-21 before anything ran on it: the eased student's threshold
+was chosen on training-side grids, but after two of its candidates had run on the standard grid, so
+6353 (with 4271 and 8111, where nothing eased had run) is where it is judged."""
+DISTILLED = ("distil_standard", "distil_instrumented", "distil_privileged", "distil_standard_eased")
+"""The shipped students of `planing-env distil`, one per track (planing_env/agents/zoo/<name>/), and the
+standard one on a base that eases its speed on bow slams."""
+SHIFTED = ("distil_standard", "distil_instrumented", "distil_standard_eased")
+"""The students evaluated on every shifted grid (the standard and instrumented rungs' goal asks for it)."""
 ROUGH = ("damping", "fixed", "pi", "seamanship", *(f"zoo:{name}" for name in DISTILLED), "mpc-oracle")
 """The controllers on the rough selection grid (the safety table), damping first: the others pair with it."""
 
@@ -95,8 +100,7 @@ JOBS: tuple[Job, ...] = (
     _evaluate("zoo:ppo_preview", "--speed-matched"),
     _evaluate("zoo:sac", "--speed-matched"),
     *(_evaluate(f"zoo:{name}", "--speed-matched") for name in DISTILLED),
-    *(_evaluate(f"zoo:{name}", "--speed-matched", shift=k) for k in SEED_SHIFTS
-      for name in ("distil_standard", "distil_instrumented")),
+    *(_evaluate(f"zoo:{name}", "--speed-matched", shift=k) for k in SEED_SHIFTS for name in SHIFTED),
     *(_evaluate("damping", shift=k) for k in SEED_SHIFTS),
     _evaluate("fixed"),
     _evaluate("pi"),
@@ -345,7 +349,8 @@ def render_performance(docs: dict) -> str:
 
 def _display_name(controller: str) -> str:
     if controller.startswith("zoo:distil_"):
-        return f"distilled {controller[len('zoo:distil_'):]} (zoo)"
+        track, _, variant = controller[len("zoo:distil_"):].partition("_")
+        return f"distilled {track}{', ' + variant if variant else ''} (zoo)"
     if controller.startswith("zoo:"):
         algo, _, variant = controller[4:].partition("_")
         return f"{algo.upper()}{' + ' + variant if variant else ''} (zoo)"
@@ -632,10 +637,12 @@ def render_goal(docs: dict) -> str:
     return "\n".join(lines)
 
 
-LADDER = (("standard", "zoo:distil_standard"), ("standard", "zoo:finetuned_standard"),
+LADDER = (("standard", "zoo:distil_standard"), ("standard", "zoo:distil_standard_eased"),
+          ("standard", "zoo:finetuned_standard"),
           ("instrumented", "zoo:distil_instrumented"), ("instrumented", "zoo:finetuned_instrumented"),
           ("privileged", "zoo:distil_privileged"))
-"""The ladder's rungs: per track, the distilled student and the student fine-tuned on the reward."""
+"""The ladder's rungs: per track, the distilled student (the standard one also on a base easing its speed on
+bow slams) and the student fine-tuned on the reward."""
 
 
 def render_ladder(docs: dict) -> str:
@@ -716,8 +723,12 @@ def render_zoo(docs: dict) -> str:
             method = f"{info['algo'].upper()} on the reward"
         how = (info.get("shipped") or {}).get("command") or (
             f"{info['wall_s'] / 60:.0f} min on a loaded 2-core machine" if "wall_s" in info else "")
+        base = info.get("residual") or "—"
+        ease = (info.get("residual_gains") or {}).get("ease_threshold_g")
+        if ease is not None:  # a base that eases its speed on bow slams
+            base += f" easing above {ease:g} g"
         lines.append(f"| `zoo:{name}` | {track} | `{info['env_id']}` | {method} | {amount} | "
-                     f"{info.get('residual') or '—'} × {info.get('residual_scale', 1):g} | {how} |")
+                     f"{base} × {info.get('residual_scale', 1):g} | {how} |")
     return "\n".join(lines)
 
 

@@ -39,6 +39,8 @@ class DampingLaw:
             law = make_controller("damping", config, **gains)
         except TypeError as exc:
             raise ValueError(f"unknown damping gain(s) in {sorted(gains)}: {exc}") from None
+        if law.ease_threshold_g is not None:
+            raise ValueError("ease_threshold_g: the planner's damping law holds its target speed (no easing)")
         self.target = law.nominal_target_mps
         self.kp, self.ki = law.kp_per_mps, law.ki_per_m
         self.tab_base, self.k_q = law.tab_base_rad, law.k_pitch_rate
