@@ -535,8 +535,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("evaluate", help="the seakeeping-controller benchmark on a fixed grid of sea states")
     p.add_argument("--controller", required=True,
-                   help="fixed|pi|damping|seamanship, mpc-oracle (the perfect-information reference), "
-                        "zoo:ppo|zoo:sac (shipped models), or PATH.zip (SB3)")
+                   help="fixed|pi|damping|seamanship, mpc-oracle (the perfect-information reference), each "
+                        "optionally with options (damping:k_pitch=0,tab_base_rad=0, mpc-oracle:horizon_s=4.5), "
+                        "zoo:NAME (shipped models, e.g. zoo:distil_standard), or PATH.zip (SB3)")
     p.add_argument("--grid", choices=("smoke", "standard", "rough"), default="smoke",
                    help="smoke: one short run; standard: the benchmark (24 runs); rough: the safety selection grid "
                         "(60 runs of Hs 1.5 m, Tp 5 s on training-side seeds)")

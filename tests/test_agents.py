@@ -375,3 +375,28 @@ def test_damping_can_ease_its_speed_on_bow_slams_as_seamanship_does():
         make_controller("damping", config, ease_threshold_g=float("nan"))
     with pytest.raises(ValueError, match="ease_threshold_g"):
         DampingLaw(config, 2, ease_threshold_g=5.0)
+
+
+def test_a_controller_or_the_planner_evaluates_with_options(capsys):
+    """`--controller damping:k_pitch=0,tab_base_rad=0` or `mpc-oracle:horizon_s=4.5`: changed gains or planner
+    settings, reported under the name as given; an unknown option names the valid ones; non-numbers refused."""
+    from planing_env.agents.evaluate import controller_options, resolve_policy
+
+    assert controller_options("mpc-oracle:n_candidates=8,horizon_s=4.5") == (
+        "mpc-oracle", {"n_candidates": 8, "horizon_s": 4.5})
+    config = PlaningEnvConfig()
+    planner = resolve_policy("mpc-oracle:n_candidates=8,horizon_s=4.5", config)
+    assert (planner.n_candidates, planner.horizon_s) == (8, 4.5) and isinstance(planner.n_candidates, int)
+    untabbed = resolve_policy("damping:tab_base_rad=0,k_pitch=0", config)
+    assert (untabbed.tab_base_rad, untabbed.k_pitch, untabbed.k_pitch_rate) == (0.0, 0.0, 1.0)
+    report = evaluate("damping:tab_base_rad=0,k_pitch=0", TINY)
+    plain = evaluate("damping", TINY)
+    assert report.controller == "damping:tab_base_rad=0,k_pitch=0" and plain.controller == "damping"
+    assert report.overall["a1_10_bow_g"] != plain.overall["a1_10_bow_g"]
+    for bad, words in (("damping:k_pich=0", ("k_pich", "k_pitch_rate")), ("damping:k_pitch", ("key=value",)),
+                       ("damping:k_pitch=nan", ("finite",)), ("mpc-oracle:horizon_s=x", ("not a number",))):
+        with pytest.raises(ValueError) as error:
+            resolve_policy(bad, config)
+        assert all(w in str(error.value) for w in words), (bad, error.value)
+    assert main(["evaluate", "--controller", "damping:k_pich=0", "--grid", "smoke"]) == 2
+    assert "k_pich" in capsys.readouterr().err

@@ -14,7 +14,8 @@ from __future__ import annotations
 
 import csv
 import json
-from dataclasses import dataclass, field
+import math
+from dataclasses import dataclass, field, fields
 from pathlib import Path
 
 import numpy as np
@@ -177,18 +178,53 @@ def load_model(path: str | Path):
     raise ValueError(f"{str(path)!r} is not a model of {sorted(algos)}")
 
 
+def controller_options(spec: str) -> tuple[str, dict]:
+    """``"damping:k_pitch=0.5,tab_base_rad=0"`` → ``("damping", {"k_pitch": 0.5, "tab_base_rad": 0.0})``: a
+    controller's (or the planner's) name with its options as finite numbers (integers where written so)."""
+    name, sep, rest = spec.partition(":")
+    if not sep:
+        return spec, {}
+    options = {}
+    for item in rest.split(","):
+        key, eq, value = (part.strip() for part in item.partition("="))
+        if not eq or not key:
+            raise ValueError(f"controller {spec!r}: give options as key=value pairs separated by commas "
+                             "(e.g. damping:k_pitch=0.5 or mpc-oracle:horizon_s=4.5)")
+        try:
+            number = float(value)
+        except ValueError:
+            raise ValueError(f"controller {spec!r}: {key} = {value!r} is not a number") from None
+        if not math.isfinite(number):
+            raise ValueError(f"controller {spec!r}: {key} = {value!r} must be a finite number")
+        options[key] = int(value) if value.lstrip("+-").isdigit() else number
+    return name, options
+
+
+def _is_controller(spec) -> bool:
+    """A classical controller's or the planner's name, with or without options."""
+    return isinstance(spec, (str, Path)) and str(spec).partition(":")[0] in (*CONTROLLERS, ORACLE_NAME)
+
+
 def resolve_policy(spec, config: PlaningEnvConfig) -> Policy:
-    """A policy from a controller name, a path to an SB3 ``.zip``, a Policy (e.g. a controller), an object
-    with an SB3-style ``predict`` or a callable ``obs -> action``."""
+    """A policy from a controller name (with options: ``"damping:k_pitch=0"``, ``"mpc-oracle:horizon_s=4.5"``),
+    a path to an SB3 ``.zip``, a Policy (e.g. a controller), an object with an SB3-style ``predict`` or a
+    callable ``obs -> action``."""
     if isinstance(spec, Policy):
         return spec
     if isinstance(spec, (str, Path)):
-        if str(spec) in CONTROLLERS:
-            return make_controller(str(spec), config)
-        if str(spec) == ORACLE_NAME:
+        if _is_controller(spec):
+            name, options = controller_options(str(spec))
             from .oracle import OracleController
 
-            return OracleController(config)
+            cls = OracleController if name == ORACLE_NAME else CONTROLLERS[name]
+            valid = sorted(f.name for f in fields(cls) if not f.name.startswith("_") and f.name not in
+                           ("config", "name", "track", "damping_gains"))
+            unknown = sorted(set(options) - set(valid))
+            if unknown:
+                raise ValueError(f"controller {str(spec)!r}: {name} has no option {', '.join(unknown)}; "
+                                 f"its options: {', '.join(valid)}")
+            return OracleController(config, **options) if name == ORACLE_NAME else make_controller(name, config,
+                                                                                                   **options)
         if str(spec).endswith(".zip"):
             return SB3Policy(spec, config)
         raise ValueError(f"controller {str(spec)!r} is not one of {sorted(CONTROLLERS) + [ORACLE_NAME]} nor a path "
@@ -330,6 +366,8 @@ def evaluate(policy, grid: str | Grid = "smoke", *, seed_offset: int = 0, config
     env = PlaningHullEnv(config=config)
     if hasattr(pol, "attach"):  # a planner on the simulator's state (mpc-oracle)
         pol.attach(env)
+    if name is None and _is_controller(policy) and ":" in str(policy):
+        name = policy  # a controller with options is reported as given ("damping:k_pitch=0")
     report = EvaluationReport(name or pol.name, grid.as_dict(), int(seed_offset), track=track_of(pol, config),
                               env_id=env_id)
     for hs, tp in grid.conditions():
