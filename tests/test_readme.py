@@ -196,3 +196,26 @@ def test_the_safety_table_pairs_each_controller_with_damping_on_the_same_seas():
     text = render_safety(docs)
     assert "ranks 2 of the controllers that ended early above the best that never did (seamanship" in text
     assert "to rank seamanship above each: damping 1,200, pi 1,200 (" in text and "run of making way" in text
+
+
+def test_the_goal_blocks_pooled_rows_put_every_seed_offset_together():
+    """An agent on two seed offsets of one grid: one pooled row, its runs paired by sea with damping's and
+    damping@speed's on the same seeds (return ratio of the pooled means: (2+4)/(1+2) = 2)."""
+    from tools.readme import _grid_key, _pooled_goal_rows
+
+    def report(controller, offset, values, ended=()):
+        runs = [{"hs_m": 1.0, "tp_s": 5.0, "seed": 10000 + offset + i, "terminated": i in ended, "return": v,
+                 "a1_10_bow_g": v, "vdv_crew_m_s175": v} for i, v in enumerate(values)]
+        return {"controller": controller, "track": "standard", "seed_offset": offset, "env_id": "PlaningHull-v2",
+                "grid": {"name": "standard", "version": 2}, "runs": runs,
+                "overall": {"mean_speed_mps": 15.0, "terminations": len(ended)}}
+
+    files, bars = [], {}
+    for offset, scale in ((0, 1.0), (7, 2.0)):
+        agent = report("zoo:distil_standard", offset, [2 * scale, 2 * scale], ended=(1,) if offset else ())
+        files.append([agent, report("damping@29.2kn", offset, [scale, scale])])
+        bars[_grid_key(agent, seeds=True)] = report("damping", offset, [scale, scale])
+    (row,) = _pooled_goal_rows(files, bars)
+    assert row.startswith("| distilled standard (zoo), 2 grids pooled (seeds 0, +7) | standard | 2.000 [")
+    assert "| +100% [+100, +100] | +100% [+100, +100] | 1 (damping 0) |" in row
+    assert _pooled_goal_rows(files[:1], bars) == []  # one grid: nothing to pool

@@ -52,7 +52,7 @@ class Job:
 
 
 def _evaluate(controller: str, *extra: str, shift: int = 0, grid: str = "standard") -> Job:
-    stem = f"evaluate_{controller.replace(':', '_').replace('-', '_')}"
+    stem = "evaluate_" + re.sub(r"[^A-Za-z0-9_]+", "_", controller).strip("_")
     if grid != "standard":  # a selection grid (training-side seeds): its own table
         return Job(f"{stem}_{grid}", ("evaluate", "--controller", controller, "--grid", grid, *extra))
     if shift:  # the same grid with every seed shifted (seeds no model was trained or tuned on)
@@ -72,7 +72,12 @@ DISTILLED = ("distil_standard", "distil_instrumented", "distil_privileged", "dis
 standard one on a base that eases its speed on bow slams."""
 SHIFTED = ("distil_standard", "distil_instrumented", "distil_standard_eased")
 """The students evaluated on every shifted grid (the standard and instrumented rungs' goal asks for it)."""
-ROUGH = ("damping", "fixed", "pi", "seamanship", *(f"zoo:{name}" for name in DISTILLED), "mpc-oracle")
+TAB_FREE_DAMPING = "damping:tab_base_rad=0,k_pitch=0"
+"""damping without its tab bias and trim term (only the pitch-rate tab left): what taking the tabs away buys."""
+LONG_HORIZON_PLANNER = "mpc-oracle:horizon_s=4.5"
+"""The planner looking 4.5 s ahead instead of 3 s (1.5× its cost)."""
+ROUGH = ("damping", "fixed", "pi", "seamanship", TAB_FREE_DAMPING, *(f"zoo:{name}" for name in DISTILLED),
+         "mpc-oracle")
 """The controllers on the rough selection grid (the safety table), damping first: the others pair with it."""
 
 
@@ -584,7 +589,9 @@ def render_goal(docs: dict) -> str:
     lines += [f"- `{track}`: {goal.text()}." for track, goal in GOALS.items() if goal is not None]
     lines += ["", "The privileged track reads the simulator and is never compared with the other tracks; the "
               "planner is the ceiling, not a controller. In brackets: the percentile bootstrap 95% interval over "
-              f"the runs, paired by sea (the same Hs, Tp and seed; {BOOTSTRAP_RESAMPLES:,} resamples, seed 0).", "",
+              f"the runs, paired by sea (the same Hs, Tp and seed; {BOOTSTRAP_RESAMPLES:,} resamples, seed 0). "
+              "The pooled rows put an agent's runs on every seed offset together (with damping's and damping@speed's "
+              "on the same seeds): a steadier estimate than one grid's, while the goal is judged grid by grid.", "",
               "| controller | track | return / damping's | return / planner's | speed − damping's (kn) | "
               "bow A1/10 vs damping@speed | crew VDV vs damping@speed | terminations | goal |",
               "|---|---|---|---|---|---|---|---|---|"]
@@ -631,10 +638,51 @@ def render_goal(docs: dict) -> str:
                      f"{planner_cell} | "
                      f"{dv:+.1f} | {100 * bow:+.0f}%{bow_ci} | {100 * vdv:+.0f}%{vdv_ci} | {o['terminations']} | "
                      f"{verdict} |")
+    lines += _pooled_goal_rows(files, bars)
     if undated:
         lines += ["", "Rows without an interval come from result files written before the evaluation recorded each "
                       "run: regenerate them for the paired intervals."]
     return "\n".join(lines)
+
+
+def _pooled_goal_rows(files: list, bars: dict) -> list[str]:
+    """Per agent with files on several seed offsets of one grid: every run pooled, paired by sea with
+    damping's and damping@speed's runs on the same seeds (a steadier estimate than one grid's 24 runs; the
+    goal itself is judged per grid)."""
+    from planing_env.agents.evaluate import ORACLE_NAME, paired_comparison
+    from planing_env.units import KNOT
+
+    groups: dict = {}
+    for results in files:
+        agent, matched = results[0], _damping_at_speed(results)
+        base = bars.get(_grid_key(agent, seeds=True))
+        if matched is None or base is None or agent["controller"] == ORACLE_NAME:
+            continue
+        groups.setdefault((agent["controller"], _grid_key(agent)), []).append((agent, matched, base))
+    rows = []
+    for (controller, _), members in groups.items():
+        if len(members) < 2:
+            continue
+        agent_runs = [r for a, _, _ in members for r in a["runs"]]
+        against_bar = paired_comparison({"runs": agent_runs}, {"runs": [r for _, _, b in members for r in b["runs"]]})
+        against_matched = paired_comparison({"runs": agent_runs},
+                                            {"runs": [r for _, m, _ in members for r in m["runs"]]})
+        if against_bar is None or against_matched is None:
+            continue
+        speed = sum(a["overall"]["mean_speed_mps"] for a, _, _ in members) / len(members)
+        bar_speed = sum(b["overall"]["mean_speed_mps"] for _, _, b in members) / len(members)
+        ends = sum(a["overall"]["terminations"] for a, _, _ in members)
+        bar_ends = sum(b["overall"]["terminations"] for _, _, b in members)
+        offsets = ", ".join(f"+{a['seed_offset']}" if a.get("seed_offset") else "0" for a, _, _ in members)
+        r, bow, vdv = against_bar["return"], against_matched["bow"], against_matched["vdv"]
+        pct = lambda v: f"{100 * v:+.0f}"  # noqa: E731
+        rows.append(f"| {_display_name(controller)}, {len(members)} grids pooled (seeds {offsets}) | "
+                    f"{members[0][0].get('track', 'standard')} | "
+                    f"{r['estimate']:.3f} [{r['low']:.3f}, {r['high']:.3f}] | "
+                    f"— | {(speed - bar_speed) / KNOT:+.1f} | {pct(bow['estimate'])}% [{pct(bow['low'])}, "
+                    f"{pct(bow['high'])}] | {pct(vdv['estimate'])}% [{pct(vdv['low'])}, {pct(vdv['high'])}] | "
+                    f"{ends} (damping {bar_ends}) | pooled: not the goal's test |")
+    return rows
 
 
 LADDER = (("standard", "zoo:distil_standard"), ("standard", "zoo:distil_standard_eased"),
