@@ -77,7 +77,7 @@ TAB_FREE_DAMPING = "damping:tab_base_rad=0,k_pitch=0"
 LONG_HORIZON_PLANNER = "mpc-oracle:horizon_s=4.5"
 """The planner looking 4.5 s ahead instead of 3 s (1.5× its cost)."""
 ROUGH = ("damping", "fixed", "pi", "seamanship", TAB_FREE_DAMPING, *(f"zoo:{name}" for name in DISTILLED),
-         "mpc-oracle")
+         "mpc-oracle", LONG_HORIZON_PLANNER)
 """The controllers on the rough selection grid (the safety table), damping first: the others pair with it."""
 
 
