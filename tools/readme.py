@@ -539,7 +539,7 @@ def render_main_command(docs: dict) -> str:
     against_bar, against_matched = d["comparison"]["against_damping"], d["comparison"]["against_matched"]
 
     def cell(stat, fmt):
-        return f"{fmt(stat['estimate'])} [{fmt(stat['low'])}, {fmt(stat['high'])}]"
+        return fmt(stat["estimate"]) + _interval(stat, fmt)
 
     def percent(v):
         return f"{100 * v:+.0f}%"
@@ -675,13 +675,12 @@ def _pooled_goal_rows(files: list, bars: dict) -> list[str]:
         bar_ends = sum(b["overall"]["terminations"] for _, _, b in members)
         offsets = ", ".join(f"+{a['seed_offset']}" if a.get("seed_offset") else "0" for a, _, _ in members)
         r, bow, vdv = against_bar["return"], against_matched["bow"], against_matched["vdv"]
-        pct = lambda v: f"{100 * v:+.0f}"  # noqa: E731
+        pct = lambda v: f"{100 * v:+.0f}"  # noqa: E731  (as the per-grid rows' cells)
         rows.append(f"| {_display_name(controller)}, {len(members)} grids pooled (seeds {offsets}) | "
-                    f"{members[0][0].get('track', 'standard')} | "
-                    f"{r['estimate']:.3f} [{r['low']:.3f}, {r['high']:.3f}] | "
-                    f"— | {(speed - bar_speed) / KNOT:+.1f} | {pct(bow['estimate'])}% [{pct(bow['low'])}, "
-                    f"{pct(bow['high'])}] | {pct(vdv['estimate'])}% [{pct(vdv['low'])}, {pct(vdv['high'])}] | "
-                    f"{ends} (damping {bar_ends}) | pooled: not the goal's test |")
+                    f"{members[0][0].get('track', 'standard')} | {r['estimate']:.3f}{_interval(r, '{:.3f}'.format)} | "
+                    f"— | {(speed - bar_speed) / KNOT:+.1f} | {pct(bow['estimate'])}%{_interval(bow, pct)} | "
+                    f"{pct(vdv['estimate'])}%{_interval(vdv, pct)} | {ends} (damping {bar_ends}) | "
+                    "pooled: not the goal's test |")
     return rows
 
 

@@ -328,11 +328,12 @@ def distil(out_dir: str | Path, settings: DistilSettings | None = None, *, resum
             before = (np.mean((student_residual(model, normaliser(new_obs)) - new_y) ** 2, axis=0)
                       if normaliser is not None else np.mean((student_residual(model, Normaliser.of(new_obs)(new_obs))
                                                               - new_y) ** 2, axis=0))
-            # A fresh student (scratch) replaces the old one only once its fit is done: Ctrl-C in the fit
-            # keeps the last student with its statistics, not a half-fitted new one.
-            fresh = settings.refit == "scratch" and normaliser is not None
+            # A first fit is of the fresh network already there, at learning_rate; a later one starts from the
+            # last student (warm, at refit_learning_rate) or from a new network (scratch), which replaces the
+            # old student only once its fit is done: Ctrl-C in the fit keeps the last student and its statistics.
+            warm = normaliser is not None and settings.refit == "warm"
+            fresh = normaliser is not None and not warm
             student = make_student(config, seed=settings.seed + k) if fresh else model
-            warm = not fresh and normaliser is not None  # (a first fit is of a fresh network, at learning_rate)
             how = replace(settings, learning_rate=settings.refit_learning_rate) if warm else settings
             try:
                 result = fit(student, dataset.arrays(), how, seed=settings.seed + k)
@@ -518,7 +519,7 @@ def run(args) -> int:
               f"{result['labels_per_s']:.1f} labels/s ({result['n_candidates']} candidates, {result['horizon_s']:g} s "
               f"horizon; {result['labels']} labels in {result['wall_s']:.1f} s)")
         return 0
-    results = getattr(args, "results", None)
+    results = args.results
     if results and args.evaluate == "none":
         raise ValueError("--results writes the student's evaluation: give --evaluate GRID")
     try:
@@ -548,8 +549,7 @@ def run(args) -> int:
                                               "settings": info["distillation"]["settings"], "rounds": rounds,
                                               "labels": info["distillation"]["labels"],
                                               "comparison": result["comparison"], "results": result["as_dict"]},
-                          getattr(args, "_argv", []),
-                          time.perf_counter() - getattr(args, "_start", time.perf_counter()))
+                          args._argv, time.perf_counter() - args._start)
     return 0
 
 

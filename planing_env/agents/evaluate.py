@@ -223,8 +223,9 @@ def resolve_policy(spec, config: PlaningEnvConfig) -> Policy:
             if unknown:
                 raise ValueError(f"controller {str(spec)!r}: {name} has no option {', '.join(unknown)}; "
                                  f"its options: {', '.join(valid)}")
-            return OracleController(config, **options) if name == ORACLE_NAME else make_controller(name, config,
-                                                                                                   **options)
+            if name == ORACLE_NAME:
+                return OracleController(config, **options)
+            return make_controller(name, config, **options)
         if str(spec).endswith(".zip"):
             return SB3Policy(spec, config)
         raise ValueError(f"controller {str(spec)!r} is not one of {sorted(CONTROLLERS) + [ORACLE_NAME]} nor a path "
