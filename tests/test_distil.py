@@ -208,19 +208,35 @@ def test_only_training_side_seeds_and_valid_settings(tmp_path, capsys):
 
 
 def test_a_smoke_privileged_distillation_observes_the_path_and_evaluates_in_its_own_track(tmp_path):
-    """The privileged track: standard sensors, the history and the sea on the path (read from the simulator);
-    its student brings that observation to the evaluation, whose report puts it in the privileged track."""
+    """The privileged track: standard sensors, the history and the sea on the path (read from the simulator)
+    every 0.5 s over the planner's horizon (the smoke's 1 s: 0.5 and 1 s); its student brings that
+    observation to the evaluation, whose report puts it in the privileged track."""
     out = tmp_path / "privileged"
     path = D.distil(out, D.DistilSettings(observations="privileged", rounds=1, **SMOKE))
     data = np.load(out / D.DATASET)
-    config = D.DistilSettings(observations="privileged").config()
-    assert config.privileged_lookahead_s == (0.5, 1.0, 1.5, 2.0, 2.5, 3.0) and config.history_s == 1.0
+    config = D.DistilSettings(observations="privileged", **SMOKE).config()
+    assert config.privileged_lookahead_s == (0.5, 1.0) and config.history_s == 1.0
     env = PlaningHullEnv(config=config)
-    assert data["obs"].shape[1] == env.observation_space.shape[0] == 12 + 2 * 6 + 3 * 10
+    assert data["obs"].shape[1] == env.observation_space.shape[0] == 12 + 2 * 2 + 3 * 10
     policy = resolve_policy(str(path), PlaningHullEnv().unwrapped._fleet.config)
-    assert policy.observation_changes["privileged_lookahead_s"] == (0.5, 1.0, 1.5, 2.0, 2.5, 3.0)
+    assert policy.observation_changes["privileged_lookahead_s"] == (0.5, 1.0)
     report = evaluate(str(path), TINY)
     assert report.track == "privileged" and np.isfinite(report.overall["mean_return"])
+
+
+def test_the_privileged_look_ahead_reaches_the_planners_horizon():
+    """The privileged student sees the sea its teacher plans over: every 0.5 s up to the horizon and the
+    horizon itself; at the default 3 s that is the set the shipped student was made with."""
+    assert D.privileged_lookahead(3.0) == D.OBSERVATION_SETS["privileged"]["privileged_lookahead_s"]
+    assert D.DistilSettings(observations="privileged").config().privileged_lookahead_s == (
+        0.5, 1.0, 1.5, 2.0, 2.5, 3.0)
+    assert D.privileged_lookahead(4.5) == (0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5)
+    assert D.privileged_lookahead(3.2) == (0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.2)
+    assert D.privileged_lookahead(0.3) == (0.3,)
+    # the other tracks do not depend on the horizon
+    for track in ("standard", "instrumented"):
+        assert (D.DistilSettings(observations=track, horizon_s=4.5).observation_options()
+                == D.OBSERVATION_SETS[track])
 
 
 def test_residual_ppo_starts_from_a_distilled_student(tmp_path):

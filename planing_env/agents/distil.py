@@ -23,7 +23,8 @@ the zoo and residual fine-tuning take it as any trained model.
 
 Observation sets are tracks (:data:`OBSERVATION_SETS`): ``standard`` (the boat's sensors with a history),
 ``instrumented`` (plus the wave radar) and ``privileged`` (the standard sensors and history plus the sea
-along the boat's path over the planner's 3 s horizon, read from the simulator: ``privileged_lookahead_s``).
+along the boat's path every 0.5 s over the planner's horizon, read from the simulator:
+``privileged_lookahead_s``, :func:`privileged_lookahead`).
 The privileged student is the check that distillation works (it should come close to the planner); it
 is never compared with the other tracks, whose sensors a boat can carry.
 
@@ -55,7 +56,19 @@ OBSERVATION_SETS = {
     "privileged": {"history_s": 1.0, "privileged_lookahead_s": (0.5, 1.0, 1.5, 2.0, 2.5, 3.0)},
 }
 """Observation options of each track (standard and instrumented: those of the shipped ``zoo:ppo`` /
-``zoo:ppo_preview``; privileged: the sea on the path every 0.5 s over the planner's default 3 s horizon)."""
+``zoo:ppo_preview``; privileged: the sea on the path every 0.5 s over the planner's default 3 s horizon,
+extended to a longer horizon by :meth:`DistilSettings.observation_options`)."""
+
+LOOKAHEAD_STEP_S = 0.5
+
+
+def privileged_lookahead(horizon_s: float) -> tuple[float, ...]:
+    """The privileged track's look-ahead times (s): every 0.5 s up to the planner's horizon, and the horizon
+    itself, so the student sees the sea its teacher plans over (3 s: 0.5, 1, …, 3; 4.5 s: 0.5, …, 4.5)."""
+    times = [LOOKAHEAD_STEP_S * k for k in range(1, int(np.floor(horizon_s / LOOKAHEAD_STEP_S + 1e-9)) + 1)]
+    if not times or horizon_s - times[-1] > 1e-9:
+        times.append(float(horizon_s))
+    return tuple(round(t, 9) for t in times)
 
 REFITS = ("warm", "scratch")
 """How each DAgger round refits the student on the aggregate dataset. ``warm`` (the default): from the last
@@ -134,10 +147,16 @@ class DistilSettings:
     def beta_of(self, round_index: int) -> float:
         return float(self.beta[min(round_index, len(self.beta) - 1)])
 
+    def observation_options(self) -> dict:
+        """The track's observation options; the privileged look-ahead reaches the planner's horizon."""
+        options = dict(OBSERVATION_SETS[self.observations])
+        if "privileged_lookahead_s" in options:
+            options["privileged_lookahead_s"] = privileged_lookahead(self.horizon_s)
+        return options
+
     def config(self) -> PlaningEnvConfig:
         """The env the student learns on: :data:`ENV_ID`'s model with the track's observations."""
-        return config_for_id(ENV_ID, episode_s=self.episode_s, spectrum="jonswap",
-                             **OBSERVATION_SETS[self.observations])
+        return config_for_id(ENV_ID, episode_s=self.episode_s, spectrum="jonswap", **self.observation_options())
 
     def as_dict(self) -> dict:
         d = asdict(self)
@@ -393,7 +412,7 @@ def _save_student(model, normaliser, config, settings, out: Path, history, label
     path = out / f"{ALGO}.zip"
     model.save(path)
     normaliser.save(config, vecnormalize_path(path))
-    changes = OBSERVATION_SETS[settings.observations]
+    changes = settings.observation_options()
     meta = {"algo": ALGO, "env_id": ENV_ID, "method": "distil", "timesteps": labels,
             "timesteps_done": labels, "interrupted": interrupted, "seed": settings.seed, "residual": "damping",
             "residual_scale": settings.residual_scale, "residual_gains": _jsonable_gains("damping"),
@@ -455,7 +474,8 @@ def add_arguments(p) -> None:
     p.add_argument("--observations", choices=sorted(OBSERVATION_SETS), default=d.observations,
                    help="the student's observation set (a track): standard = sensors + 1 s history, "
                         "instrumented = + wave radar at 5, 10, 20, 30 m, privileged = standard + the sea on the "
-                        "path 0.5…3 s ahead, read from the simulator (never compared with the other tracks)")
+                        "path every 0.5 s up to the planner's horizon, read from the simulator (never compared "
+                        "with the other tracks)")
     p.add_argument("--rounds", type=int, default=d.rounds, help=f"DAgger rounds this run (default {d.rounds})")
     p.add_argument("--episodes", type=int, default=d.episodes_per_round,
                    help=f"episodes per round (default {d.episodes_per_round})")
