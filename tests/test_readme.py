@@ -138,6 +138,15 @@ def test_the_goal_block_checks_every_criterion():
     for name in ("SLOW", "ENDS", "BUMPY", "POOR", "RADARWEAK", "PEEKSHORT", "PEEKENDS"):
         assert rows[f"{name} (zoo)"].endswith("| not met |"), name
     assert "| 0.929 |" in rows["PEEK (zoo)"] and rows["mpc-oracle"].endswith("| the ceiling |")
+    # A planner with other settings and a higher return is the ceiling the privileged rung is judged against
+    # (1300 / 1500 = 0.867 < 0.90); a lower one changes nothing.
+    for planner_return, verdict, ratio in ((1500.0, "not met", "0.867"), (1350.0, "met", "0.929")):
+        docs["evaluate_mpc_oracle_horizon_s_4_5"] = {"data": {"results": [
+            report("mpc-oracle:horizon_s=4.5", planner_return, 15.1, 1.9, 10.0, 0, "perfect information"), matched]}}
+        rows = {line.split(" | ")[0][2:]: line for line in render_goal(docs).splitlines() if "oracle" in line
+                or "(zoo)" in line}
+        assert rows["PEEK (zoo)"].endswith(f"| {verdict} |") and f"| {ratio} |" in rows["PEEK (zoo)"], planner_return
+        assert rows["mpc-oracle:horizon_s=4.5"].endswith("| the ceiling |")
 
 
 def test_the_validation_tables_say_which_model_they_used():

@@ -112,6 +112,7 @@ JOBS: tuple[Job, ...] = (
     _evaluate("damping"),
     _evaluate("seamanship"),
     _evaluate("mpc-oracle", "--speed-matched"),
+    _evaluate(LONG_HORIZON_PLANNER, "--speed-matched"),
     *(_evaluate(controller, grid="rough") for controller in ROUGH),
     Job("learning_curves", ("curve", *LEARNING_CURVE_RUNS, "--plot", "docs/images/learning_curves.png"),
         inputs=LEARNING_CURVE_RUNS),
@@ -573,7 +574,7 @@ def render_goal(docs: dict) -> str:
     holding the agent's speed (bow A1/10, crew VDV) and against the planner (`mpc-oracle`, same grid), each
     figure with its paired percentile bootstrap 95% interval over the runs where the files hold per-run
     records (:func:`planing_env.agents.evaluate.paired_comparison`)."""
-    from planing_env.agents.evaluate import ORACLE_NAME, paired_comparison
+    from planing_env.agents.evaluate import paired_comparison
     from planing_env.agents.goals import GOALS
     from planing_env.agents.stats import BOOTSTRAP_RESAMPLES
     from planing_env.units import KNOT
@@ -583,9 +584,15 @@ def render_goal(docs: dict) -> str:
     bars = {_grid_key(doc["data"], seeds=True): doc["data"] for doc in _evaluation_docs(docs)
             if doc["data"].get("controller") == "damping"}
     files = [doc["data"]["results"] for doc in _evaluation_docs(docs) if doc["data"].get("results")]
-    planners = {_grid_key(r[0], seeds=True): r[0] for r in files if r[0]["controller"] == ORACLE_NAME}
+    planners: dict = {}  # per grid the planner with the highest return (3 s or 4.5 s ahead): the ceiling
+    for r in files:
+        key = _grid_key(r[0], seeds=True)
+        if _is_planner(r[0]["controller"]) and (
+                key not in planners or r[0]["overall"]["mean_return"] > planners[key]["overall"]["mean_return"]):
+            planners[key] = r[0]
     lines = ["The bar each track has to clear, computed from the result files above (\"damping@speed\": `damping` "
-             "holding the agent's mean speed; the planner: `mpc-oracle` on the same grid):", ""]
+             "holding the agent's mean speed; the planner: the `mpc-oracle` with the highest return on the same "
+             "grid, of those evaluated there):", ""]
     lines += [f"- `{track}`: {goal.text()}." for track, goal in GOALS.items() if goal is not None]
     lines += ["", "The privileged track reads the simulator and is never compared with the other tracks; the "
               "planner is the ceiling, not a controller. In brackets: the percentile bootstrap 95% interval over "
@@ -627,7 +634,7 @@ def render_goal(docs: dict) -> str:
                                                              "{:.3f}".format)
         goal = GOALS.get(track)
         if goal is None:
-            verdict = "the ceiling" if agent["controller"] == ORACLE_NAME else "—"
+            verdict = "the ceiling" if _is_planner(agent["controller"]) else "—"
         else:
             met = goal.met(return_ratio=ratio, terminations=o["terminations"], speed_kn=dv, bow=bow, vdv=vdv,
                            bow_high=against_matched and against_matched["bow"]["high"],
@@ -645,18 +652,25 @@ def render_goal(docs: dict) -> str:
     return "\n".join(lines)
 
 
+def _is_planner(controller: str) -> bool:
+    """``mpc-oracle`` with any settings (``mpc-oracle:horizon_s=4.5``): a ceiling, not an agent."""
+    from planing_env.agents.evaluate import ORACLE_NAME
+
+    return str(controller).partition(":")[0] == ORACLE_NAME
+
+
 def _pooled_goal_rows(files: list, bars: dict) -> list[str]:
     """Per agent with files on several seed offsets of one grid: every run pooled, paired by sea with
     damping's and damping@speed's runs on the same seeds (a steadier estimate than one grid's 24 runs; the
     goal itself is judged per grid)."""
-    from planing_env.agents.evaluate import ORACLE_NAME, paired_comparison
+    from planing_env.agents.evaluate import paired_comparison
     from planing_env.units import KNOT
 
     groups: dict = {}
     for results in files:
         agent, matched = results[0], _damping_at_speed(results)
         base = bars.get(_grid_key(agent, seeds=True))
-        if matched is None or base is None or agent["controller"] == ORACLE_NAME:
+        if matched is None or base is None or _is_planner(agent["controller"]):
             continue
         groups.setdefault((agent["controller"], _grid_key(agent)), []).append((agent, matched, base))
     rows = []
@@ -720,8 +734,11 @@ def render_ladder(docs: dict) -> str:
     if not present:
         return "(No distilled agent's result file yet: `planing-env distil`, then `python -m tools.zoo`.)"
     model = base["data"].get("env_id", UNRECORDED_ENV_ID)
+    planners = [(name, docs[_evaluate(name).name]) for name in (ORACLE_NAME, LONG_HORIZON_PLANNER)
+                if _evaluate(name).name in docs]
     lines = [f"The ladder of information on the `standard` grid, model `{model}` "
-             f"({_dates([d for _, d in present] + [base])}; from the result files of the results table above). "
+             f"({_dates([d for _, d in present + planners] + [base])}; from the result files of the results table "
+             "above). "
              "Return / damping's: against `damping` at its own 30 kn target; bow A1/10 and crew VDV in brackets: "
              "against `damping` holding the agent's mean speed (same seas):", "",
              "| track | controller | return | / damping's | speed (kn) | bow A1/10 (g) | crew VDV (m/s^1.75) | "
@@ -732,10 +749,8 @@ def render_ladder(docs: dict) -> str:
         matched = _damping_at_speed(results)
         matched = matched and matched["overall"]
         lines.append(row(_display_name(controller), track, results[0], bar, matched))
-    oracle = docs.get("evaluate_mpc_oracle")
-    if oracle is not None:
-        first = _reports(oracle)[0]
-        lines.append(row(f"{ORACLE_NAME} (the ceiling)", "perfect information", first, bar))
+    for planner, oracle in planners:
+        lines.append(row(f"{planner} (the ceiling)", "perfect information", _reports(oracle)[0], bar))
     return "\n".join(lines)
 
 
