@@ -239,6 +239,29 @@ def test_the_privileged_look_ahead_reaches_the_planners_horizon():
                 == D.OBSERVATION_SETS[track])
 
 
+def test_the_residual_scale_rule_and_its_runs(tmp_path):
+    """The rule the shipped records state, on their own figures: privileged 1463/1515/1580/1396 with the
+    largest scale nose-diving → 0.85; standard 1484/1518/1556/1445 with 0.85 and 1 too slow → 0.7. Then a
+    smoke student run at two scales on a tiny grid: the runs differ, its record is left as it was."""
+    def rows(returns, speeds, ends):
+        return [{"scale": s, "return": r, "speed_vs_damping_kn": v, "terminations": e}
+                for s, r, v, e in zip(D.RESIDUAL_SCALES, returns, speeds, ends)]
+
+    assert D.chosen_scale(rows((1463, 1515, 1580, 1396), (0, 0, 0, 0), (0, 0, 0, 1))) == 0.85
+    assert D.chosen_scale(rows((1484, 1518, 1556, 1445), (0.1, -0.3, -0.9, -2.4), (0, 0, 0, 0))) == 0.7
+    assert D.chosen_scale(rows((1490, 1510, 1512, 1400), (0, 0, 0, 0), (0, 0, 0, 0))) == 0.7  # 1% of 1512: 1496.9
+    assert D.chosen_scale(rows((1, 2, 3, 4), (1, 1, 1, 1), (0, 0, 0, 0))) is None
+    path = D.distil(tmp_path / "s", D.DistilSettings(rounds=1, **SMOKE))
+    record = (tmp_path / "s" / "ppo_train_info.json").read_text()
+    result = D.choose_residual_scale(path, scales=(0.3, 1.0), grid=TINY)
+    assert [r["scale"] for r in result["rows"]] == [0.3, 1.0] and result["grid"] == "tiny"
+    assert result["rows"][0]["return"] != result["rows"][1]["return"]
+    assert result["chosen"] in (0.3, 1.0, None)
+    assert (tmp_path / "s" / "ppo_train_info.json").read_text() == record
+    with pytest.raises(ValueError, match="scale"):
+        D.choose_residual_scale(path, scales=(0.0,), grid=TINY)
+
+
 def test_residual_ppo_starts_from_a_distilled_student(tmp_path):
     """`train --init-from`: PPO's actor and observation statistics are the student's at the start (the same
     deterministic action on the same observation), its log std the one asked for, and a few hundred steps
