@@ -571,7 +571,8 @@ def render_main_command(docs: dict) -> str:
 def render_goal(docs: dict) -> str:
     """The agents issue's goal per track (:data:`planing_env.agents.goals.GOALS`), checked from the
     evaluation files: each agent (and the oracle) against `damping` (return, speed), against `damping`
-    holding the agent's speed (bow A1/10, crew VDV) and against the planner (`mpc-oracle`, same grid), each
+    holding the agent's speed (bow A1/10, crew VDV) and against the planner (the `mpc-oracle` with the highest
+    return on the same grid: :func:`_is_planner`), each
     figure with its paired percentile bootstrap 95% interval over the runs where the files hold per-run
     records (:func:`planing_env.agents.evaluate.paired_comparison`)."""
     from planing_env.agents.evaluate import paired_comparison

@@ -442,7 +442,7 @@ def shipped_dataset(name: str) -> Path:
 # The residual scale
 # --------------------------------------------------------------------------------------------------
 RESIDUAL_SCALES = (0.5, 0.7, 0.85, 1.0)
-"""The residual scales the shipped students' were chosen among (:func:`choose_residual_scale`)."""
+"""The residual scales tried for each shipped student (:func:`choose_residual_scale`)."""
 
 
 def chosen_scale(rows: list[dict], speed_kn: float = 0.5, share: float = 0.99) -> float | None:
