@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from planing_env.agents import distil as D
+from planing_env.agents import residual_scale as RS
 from planing_env.agents.evaluate import EVAL_SEED_BASE, Grid, evaluate, load_model, resolve_policy, run_checkpoints
 from planing_env.agents.progress import TrainingInterrupted
 from planing_env.cli import main
@@ -245,21 +246,21 @@ def test_the_residual_scale_rule_and_its_runs(tmp_path):
     smoke student run at two scales on a tiny grid: the runs differ, its record is left as it was."""
     def rows(returns, speeds, ends):
         return [{"scale": s, "return": r, "speed_vs_damping_kn": v, "terminations": e}
-                for s, r, v, e in zip(D.RESIDUAL_SCALES, returns, speeds, ends)]
+                for s, r, v, e in zip(RS.RESIDUAL_SCALES, returns, speeds, ends)]
 
-    assert D.chosen_scale(rows((1463, 1515, 1580, 1396), (0, 0, 0, 0), (0, 0, 0, 1))) == 0.85
-    assert D.chosen_scale(rows((1484, 1518, 1556, 1445), (0.1, -0.3, -0.9, -2.4), (0, 0, 0, 0))) == 0.7
-    assert D.chosen_scale(rows((1490, 1510, 1512, 1400), (0, 0, 0, 0), (0, 0, 0, 0))) == 0.7  # 1% of 1512: 1496.9
-    assert D.chosen_scale(rows((1, 2, 3, 4), (1, 1, 1, 1), (0, 0, 0, 0))) is None
+    assert RS.chosen_scale(rows((1463, 1515, 1580, 1396), (0, 0, 0, 0), (0, 0, 0, 1))) == 0.85
+    assert RS.chosen_scale(rows((1484, 1518, 1556, 1445), (0.1, -0.3, -0.9, -2.4), (0, 0, 0, 0))) == 0.7
+    assert RS.chosen_scale(rows((1490, 1510, 1512, 1400), (0, 0, 0, 0), (0, 0, 0, 0))) == 0.7  # 1% of 1512: 1496.9
+    assert RS.chosen_scale(rows((1, 2, 3, 4), (1, 1, 1, 1), (0, 0, 0, 0))) is None
     path = D.distil(tmp_path / "s", D.DistilSettings(rounds=1, **SMOKE))
     record = (tmp_path / "s" / "ppo_train_info.json").read_text()
-    result = D.choose_residual_scale(path, scales=(0.3, 1.0), grid=TINY)
+    result = RS.choose_residual_scale(path, scales=(0.3, 1.0), grid=TINY)
     assert [r["scale"] for r in result["rows"]] == [0.3, 1.0] and result["grid"] == "tiny"
     assert result["rows"][0]["return"] != result["rows"][1]["return"]
     assert result["chosen"] in (0.3, 1.0, None)
     assert (tmp_path / "s" / "ppo_train_info.json").read_text() == record
     with pytest.raises(ValueError, match="scale"):
-        D.choose_residual_scale(path, scales=(0.0,), grid=TINY)
+        RS.choose_residual_scale(path, scales=(0.0,), grid=TINY)
 
 
 def test_residual_ppo_starts_from_a_distilled_student(tmp_path):
