@@ -735,8 +735,8 @@ def render_ladder(docs: dict) -> str:
     if not present:
         return "(No distilled agent's result file yet: `planing-env distil`, then `python -m tools.zoo`.)"
     model = base["data"].get("env_id", UNRECORDED_ENV_ID)
-    planners = [(name, docs[_evaluate(name).name]) for name in (ORACLE_NAME, LONG_HORIZON_PLANNER)
-                if _evaluate(name).name in docs]
+    planners = [(name, docs[stem]) for name in (ORACLE_NAME, LONG_HORIZON_PLANNER)
+                if (stem := _evaluate(name).name) in docs]
     lines = [f"The ladder of information on the `standard` grid, model `{model}` "
              f"({_dates([d for _, d in present + planners] + [base])}; from the result files of the results table "
              "above). "

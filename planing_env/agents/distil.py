@@ -50,15 +50,6 @@ from ..envs.config import config_for_id
 from .evaluate import BENCHMARK_ENV_ID, EVAL_SEED_BASE, GRIDS, vecnormalize_path
 from .imitation import FIELDS, Dataset, Normaliser, fit, make_student, student_residual, targets
 
-OBSERVATION_SETS = {
-    "standard": {"history_s": 1.0},
-    "instrumented": {"history_s": 1.0, "wave_preview_m": (5.0, 10.0, 20.0, 30.0)},
-    "privileged": {"history_s": 1.0, "privileged_lookahead_s": (0.5, 1.0, 1.5, 2.0, 2.5, 3.0)},
-}
-"""Observation options of each track (standard and instrumented: those of the shipped ``zoo:ppo`` /
-``zoo:ppo_preview``; privileged: the sea on the path every 0.5 s over the planner's default 3 s horizon,
-extended to a longer horizon by :meth:`DistilSettings.observation_options`)."""
-
 LOOKAHEAD_STEP_S = 0.5
 
 
@@ -69,6 +60,16 @@ def privileged_lookahead(horizon_s: float) -> tuple[float, ...]:
     if not times or horizon_s - times[-1] > 1e-9:
         times.append(float(horizon_s))
     return tuple(round(t, 9) for t in times)
+
+
+OBSERVATION_SETS = {
+    "standard": {"history_s": 1.0},
+    "instrumented": {"history_s": 1.0, "wave_preview_m": (5.0, 10.0, 20.0, 30.0)},
+    "privileged": {"history_s": 1.0, "privileged_lookahead_s": privileged_lookahead(3.0)},
+}
+"""Observation options of each track (standard and instrumented: those of the shipped ``zoo:ppo`` /
+``zoo:ppo_preview``; privileged: the sea on the path every 0.5 s over the planner's default 3 s horizon,
+extended to a longer horizon by :meth:`DistilSettings.observation_options`)."""
 
 REFITS = ("warm", "scratch")
 """How each DAgger round refits the student on the aggregate dataset. ``warm`` (the default): from the last

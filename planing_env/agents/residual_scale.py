@@ -4,10 +4,7 @@ were: the student at each of :data:`RESIDUAL_SCALES` on the training-side ``curv
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
-
-from .evaluate import vecnormalize_path
 
 RESIDUAL_SCALES = (0.5, 0.7, 0.85, 1.0)
 """The residual scales tried for each shipped student (:func:`choose_residual_scale`)."""
@@ -31,38 +28,26 @@ def choose_residual_scale(model_path: str | Path, scales=RESIDUAL_SCALES, grid=N
     seed 7000, never the evaluation seeds) beside ``damping`` and apply :func:`chosen_scale`: how the shipped
     students' scales were chosen (their records say so). The student's record is not changed; returns
     ``{"grid", "damping", "rows", "chosen"}``."""
-    import shutil
-    import tempfile
-
-    from ..envs.config import _number
+    from ..envs.config import config_for_id
     from ..units import KNOT
-    from .evaluate import CURVE_GRID, evaluate
+    from .evaluate import BENCHMARK_ENV_ID, CURVE_GRID, SB3Policy, evaluate
+    from .residual import check_residual
 
     grid = CURVE_GRID if grid is None else grid
-    model = Path(model_path)
-    record = model.with_name(model.stem + "_train_info.json")
-    if not record.is_file():
-        raise ValueError(f"{model}: no training record ({record.name}) to take the residual from")
-    info = json.loads(record.read_text())
-    if not info.get("residual"):
-        raise ValueError(f"{model} is not a residual policy (its record names no residual base)")
-    for scale in scales:
-        _number("scale", scale, 1e-6, 2.0)
+    policies = []
+    for scale in scales:  # the model loaded as evaluate loads it (its base controller reads only the model's
+        policy = SB3Policy(model_path, config_for_id(BENCHMARK_ENV_ID))  # step, actuators and target speed)
+        if policy.residual is None:
+            raise ValueError(f"{model_path} is not a residual policy (its record names no residual base)")
+        check_residual(policy.residual[0].name, scale)
+        policy.residual = (policy.residual[0], float(scale))  # the one thing changed: the scale
+        policies.append(policy)
     bar = evaluate("damping", grid).overall
     rows = []
-    with tempfile.TemporaryDirectory() as tmp:
-        for scale in scales:
-            staged = Path(tmp) / f"scale_{scale:g}" / model.name
-            staged.parent.mkdir()
-            shutil.copy(model, staged)
-            if vecnormalize_path(model).is_file():
-                shutil.copy(vecnormalize_path(model), vecnormalize_path(staged))
-            staged.with_name(staged.stem + "_train_info.json").write_text(
-                json.dumps({**info, "residual_scale": float(scale)}))
-            o = evaluate(str(staged), grid).overall
-            rows.append({"scale": float(scale), "return": o["mean_return"],
-                         "speed_vs_damping_kn": (o["mean_speed_mps"] - bar["mean_speed_mps"]) / KNOT,
-                         "terminations": o["terminations"], "a1_10_bow_g": o["a1_10_bow_g"],
-                         "vdv_crew": o["vdv_crew"]})
+    for scale, policy in zip(scales, policies):
+        o = evaluate(policy, grid).overall
+        rows.append({"scale": float(scale), "return": o["mean_return"],
+                     "speed_vs_damping_kn": (o["mean_speed_mps"] - bar["mean_speed_mps"]) / KNOT,
+                     "terminations": o["terminations"], "a1_10_bow_g": o["a1_10_bow_g"], "vdv_crew": o["vdv_crew"]})
     return {"grid": grid.name, "damping": {"return": bar["mean_return"], "speed_kn": bar["mean_speed_mps"] / KNOT},
             "rows": rows, "chosen": chosen_scale(rows, speed_kn, share)}
