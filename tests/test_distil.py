@@ -10,6 +10,7 @@ import pytest
 from planing_env.agents import distil as D
 from planing_env.agents import residual_scale as RS
 from planing_env.agents.evaluate import EVAL_SEED_BASE, Grid, evaluate, load_model, resolve_policy, run_checkpoints
+from planing_env.agents.imitation import label_reliability
 from planing_env.agents.progress import TrainingInterrupted
 from planing_env.cli import main
 from planing_env.envs import PlaningHullEnv
@@ -109,6 +110,45 @@ def test_a_smoke_distillation_learns_loads_evaluates_and_resumes(tmp_path, capsy
     with pytest.raises(ValueError, match="observations"):  # labels of another observation set
         D.distil(tmp_path / "other", D.DistilSettings(rounds=0, observations="instrumented", **SMOKE),
                  dataset=out / D.DATASET)
+
+
+def test_labels_averaged_over_planner_seeds(tmp_path):
+    """--label-seeds K: K planners (candidate seeds 0…K−1) label every state and the label is their average;
+    the first planner acts, so the states (and the first seed's labels) are the single planner's."""
+    small = dict(SMOKE, episodes_per_round=2, episode_s=3.0)
+    D.distil(tmp_path / "one", D.DistilSettings(rounds=1, **small))
+    D.distil(tmp_path / "three", D.DistilSettings(rounds=1, label_seeds=3, **small))
+    one, three = np.load(tmp_path / "one" / D.DATASET), np.load(tmp_path / "three" / D.DATASET)
+    assert "seed_labels" not in one.files  # K = 1 keeps the dataset as it was
+    seeds = three["seed_labels"]
+    assert seeds.shape == (len(three["obs"]), 3, 2)
+    assert np.array_equal(three["obs"], one["obs"]) and np.array_equal(seeds[:, 0], one["residual"])
+    assert np.allclose(seeds.mean(axis=1), three["residual"])
+    assert not np.allclose(seeds[:, 1], seeds[:, 0])  # another seed, other candidates, another label
+    record = json.loads((tmp_path / "three" / "train_info.json").read_text())["distillation"]
+    reliability = record["rounds"][0]["label_reliability"]
+    assert reliability["seeds"] == 3 and reliability == label_reliability(seeds)
+    assert record["settings"]["label_seeds"] == 3
+    with pytest.raises(ValueError, match="label_seeds = 3, not 1"):  # no mixing of single and averaged labels
+        D.distil(tmp_path / "three", D.DistilSettings(rounds=1, **small), resume=True)
+    with pytest.raises(ValueError, match=r"label_seeds = 0 is outside the valid range \[1, 64\]"):
+        D.DistilSettings(label_seeds=0)
+
+
+def test_label_reliability_is_spearman_brown_on_a_known_case():
+    """Labels = a function of the state + independent noise per seed: the seeds' agreement is the share of a
+    label's variance that is the state's, and the K-average's reliability is what its correlation with
+    the noiseless label says."""
+    rng = np.random.default_rng(0)
+    signal = rng.standard_normal((100_000, 1, 2))
+    labels = signal + rng.standard_normal((100_000, 4, 2)) * np.array([1.0, 0.5])  # shares 1/2 and 4/5
+    reliability = label_reliability(labels)
+    assert reliability["single_label"] == pytest.approx([0.5, 0.8], abs=0.01)
+    truth = [np.corrcoef(labels.mean(axis=1)[:, a], signal[:, 0, a])[0, 1] ** 2 for a in range(2)]
+    assert reliability["average"] == pytest.approx(truth, abs=0.01)
+    assert reliability["average"] == pytest.approx([0.8, 16 / 17], abs=0.01)
+    with pytest.raises(ValueError, match="at least 2 planner seeds"):
+        label_reliability(labels[:, :1])
 
 
 def test_every_fit_holds_out_the_same_episodes():

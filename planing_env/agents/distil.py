@@ -5,7 +5,8 @@ imitation learning and structured prediction to no-regret online learning", AIST
 Round k rolls out a mixture of the planner and the current student (at every step the planner acts with
 probability β_k, the student otherwise; round 0 is the planner alone), labels every visited state with
 the planner's action from that exact state (:meth:`~planing_env.agents.oracle.OracleController.label`:
-a fresh plan, not the open-loop remainder of an earlier one), adds the labels to the dataset and fits the
+a fresh plan, not the open-loop remainder of an earlier one; with ``label_seeds`` K > 1, the average of K
+planners' labels, :class:`~planing_env.agents.oracle.LabelEnsemble`), adds the labels to the dataset and fits the
 student on all of it. Rolling out the student is what makes the labels cover the states the student
 reaches, its own mistakes included; mixing in the planner keeps rollouts alive long enough to reach
 (and label) the states near a nose-dive.
@@ -48,7 +49,7 @@ import numpy as np
 from ..envs import PlaningEnvConfig, PlaningHullEnv
 from ..envs.config import config_for_id
 from .evaluate import BENCHMARK_ENV_ID, EVAL_SEED_BASE, GRIDS, vecnormalize_path
-from .imitation import FIELDS, Dataset, Normaliser, fit, make_student, student_residual, targets
+from .imitation import FIELDS, SEED_LABELS, Dataset, Normaliser, fit, make_student, student_residual, targets
 
 LOOKAHEAD_STEP_S = 0.5
 
@@ -102,6 +103,7 @@ class DistilSettings:
     n_candidates: int = 16
     horizon_s: float = 3.0
     temperature: float | None = None  # fit the denoised label (cost-weighted candidates) instead of the argmax
+    label_seeds: int = 1  # planners (candidate seeds) labelling each state; the label is their average
     residual_scale: float = 0.5
     epochs: int = 40
     batch_size: int = 256
@@ -117,7 +119,7 @@ class DistilSettings:
         if self.observations not in OBSERVATION_SETS:
             raise ValueError(f"observations = {self.observations!r} is not one of {sorted(OBSERVATION_SETS)}")
         for key, lo, hi in (("rounds", 0, 1000), ("episodes_per_round", 1, 10_000), ("epochs", 1, 100_000),
-                            ("batch_size", 1, 1_000_000), ("n_candidates", 2, 4096)):
+                            ("batch_size", 1, 1_000_000), ("n_candidates", 2, 4096), ("label_seeds", 1, 64)):
             value = getattr(self, key)
             if not (isinstance(value, (int, np.integer)) and lo <= value <= hi):
                 raise ValueError(f"{key} = {value!r} is outside the valid range [{lo}, {hi}]")
@@ -168,9 +170,10 @@ class DistilSettings:
 # Rollouts and labels
 # --------------------------------------------------------------------------------------------------
 def make_labeller(settings: DistilSettings, env):
-    from .oracle import OracleController
+    from .oracle import LabelEnsemble
 
-    labeller = OracleController(env.config, n_candidates=settings.n_candidates, horizon_s=settings.horizon_s)
+    labeller = LabelEnsemble(env.config, settings.label_seeds, n_candidates=settings.n_candidates,
+                             horizon_s=settings.horizon_s)
     labeller.attach(env)
     return labeller
 
@@ -180,10 +183,11 @@ def rollout(env, labeller, settings: DistilSettings, beta: float, seed: int, hs:
     """One episode under the β-mixture, every state labelled by the planner. Returns the dataset rows."""
     obs, _ = env.reset(seed=int(seed), options={"hs_m": hs, "tp_s": tp})
     labeller.reset(obs)
-    rows = {k: [] for k in FIELDS}
+    rows = {k: [] for k in (*FIELDS, SEED_LABELS)}
     steps = 0
     while True:
-        label = labeller.label(obs, settings.temperature)
+        labels = labeller.label(obs, settings.temperature)
+        label = labels[0]  # the first planner acts; the label is the average of all of them
         planner_acts = student is None or rng.random() < beta
         if planner_acts:
             action = label.action
@@ -191,11 +195,15 @@ def rollout(env, labeller, settings: DistilSettings, beta: float, seed: int, hs:
             residual = student_residual(student, normaliser(obs))[0]
             action = np.clip(label.damping + settings.residual_scale * residual, -1.0, 1.0)
         rows["obs"].append(np.asarray(obs, dtype=np.float32))
-        # The residuals the planner's actions make over damping after the action clip.
+        # The residuals the planners' actions make over damping after the action clip, averaged over the seeds.
         rows["damping"].append(label.damping)
-        rows["residual"].append(label.action - label.damping)
-        rows["denoised"].append(label.denoised_action - label.damping if label.denoised_action is not None
-                                else np.full(2, np.nan))
+        residuals = np.array([one.action - one.damping for one in labels])
+        denoised = np.array([one.denoised_action - one.damping if one.denoised_action is not None
+                             else np.full(2, np.nan) for one in labels])
+        rows["residual"].append(residuals.mean(axis=0))
+        rows["denoised"].append(denoised.mean(axis=0))
+        if len(labels) > 1:
+            rows[SEED_LABELS].append(denoised if settings.temperature is not None else residuals)
         rows["planner_acted"].append(planner_acts)
         obs, _, terminated, truncated, info = env.step(action.astype(np.float32))
         steps += 1
@@ -288,6 +296,9 @@ def distil(out_dir: str | Path, settings: DistilSettings | None = None, *, resum
         dataset = Dataset(obs_dim)
     if dataset.obs_dim != obs_dim:
         raise ValueError(f"the dataset's observations have {dataset.obs_dim} values, the env's {obs_dim}")
+    if settings.rounds and len(dataset) and dataset.label_seeds != settings.label_seeds:
+        raise ValueError(f"the dataset's labels average {dataset.label_seeds} planner seed(s): extend it with "
+                         f"label_seeds = {dataset.label_seeds}, not {settings.label_seeds}")
     last_seed = settings.seed + dataset.episodes + settings.rounds * settings.episodes_per_round - 1
     if last_seed >= EVAL_SEED_BASE:
         raise ValueError(f"this run would reach episode seed {last_seed} ≥ {EVAL_SEED_BASE} (the evaluation "
@@ -370,12 +381,17 @@ def distil(out_dir: str | Path, settings: DistilSettings | None = None, *, resum
                      "new_labels_mse_before_fit": before.tolist(),
                      "planner_share": float(np.mean(np.concatenate([n["planner_acted"] for n in new]))),
                      "terminations": ends, "wall_s": round(time.perf_counter() - started, 1)}
+            if settings.label_seeds > 1:
+                from .imitation import label_reliability
+
+                entry["label_reliability"] = label_reliability(np.concatenate([n[SEED_LABELS] for n in new]))
             history.append(entry)
             _save_student(model, normaliser, config, settings, out, history, len(dataset), checkpoint=True)
             progress.say(f"[distil {settings.observations}] round {k}: {len(new_obs):,} new labels "
                          f"({len(ends)} rollouts terminated), error of the student on them before the fit "
                          f"{_pair(before)}; fitted on {len(dataset):,}: held-out MSE {_pair(result['held_out_mse'])}, "
-                         f"R² {_pair(result['held_out_r2'])} (throttle, tab){_kept_warning(result, settings.refit)}")
+                         f"R² {_pair(result['held_out_r2'])} (throttle, tab){_reliability(entry)}"
+                         f"{_kept_warning(result, settings.refit)}")
     except KeyboardInterrupt as stop:
         interrupted = True
         normaliser = getattr(stop, "normaliser", normaliser)  # interrupted in a fit: the weights' statistics
@@ -400,6 +416,14 @@ def _kept_warning(result: dict, refit: str) -> str:
     hint = "; a lower --refit-learning-rate, or --refit scratch" if refit == "warm" else ""
     return (f"; WARNING: no epoch lowered the held-out error, so the fit kept its starting weights (the round "
             f"learnt nothing from its labels{hint})")
+
+
+def _reliability(entry: dict) -> str:
+    if "label_reliability" not in entry:
+        return ""
+    rel = entry["label_reliability"]
+    return (f"; the new labels' agreement between planner seeds r {_pair(rel['single_label'])}, reliability of "
+            f"their {rel['seeds']}-seed average {_pair(rel['average'])}")
 
 
 def _pair(values) -> str:
@@ -443,10 +467,12 @@ def shipped_dataset(name: str) -> Path:
 # The cost of a label
 # --------------------------------------------------------------------------------------------------
 def label_rate(n_candidates: int = 16, horizon_s: float = 3.0, labels: int = 200, seed: int = 100, hs_m=1.0,
-               tp_s=5.0, temperature=None, observations="standard") -> dict:
-    """Labels per second of the planner driving one episode (one core: the planner's rows run serially)."""
+               tp_s=5.0, temperature=None, observations="standard", label_seeds=1) -> dict:
+    """Labels per second of the planner driving one episode (one core: the planner's rows run serially); a
+    label of K ``label_seeds`` is K plans."""
     settings = DistilSettings(observations=observations, n_candidates=n_candidates, horizon_s=horizon_s,
-                              episode_s=labels * config_for_id(ENV_ID).dt + 1.0, temperature=temperature)
+                              episode_s=labels * config_for_id(ENV_ID).dt + 1.0, temperature=temperature,
+                              label_seeds=label_seeds)
     env = PlaningHullEnv(config=settings.config())
     labeller = make_labeller(settings, env)
     obs, _ = env.reset(seed=seed, options={"hs_m": hs_m, "tp_s": tp_s})
@@ -454,14 +480,15 @@ def label_rate(n_candidates: int = 16, horizon_s: float = 3.0, labels: int = 200
     t0 = time.perf_counter()
     done = 0
     for _ in range(labels):
-        label = labeller.label(obs, temperature)
+        label = labeller.label(obs, temperature)[0]
         obs, _, te, tr, _ = env.step(label.action.astype(np.float32))
         done += 1
         if te or tr:
             break
     wall = time.perf_counter() - t0
-    return {"n_candidates": n_candidates, "horizon_s": horizon_s, "labels": done, "wall_s": wall,
-            "labels_per_s": done / wall, "hull_steps_per_s": done * n_candidates * labeller.horizon_steps / wall}
+    return {"n_candidates": n_candidates, "horizon_s": horizon_s, "label_seeds": label_seeds, "labels": done,
+            "wall_s": wall, "labels_per_s": done / wall,
+            "hull_steps_per_s": done * label_seeds * n_candidates * labeller.horizon_steps / wall}
 
 
 # --------------------------------------------------------------------------------------------------
@@ -494,6 +521,9 @@ def add_arguments(p) -> None:
     p.add_argument("--horizon-s", type=float, default=d.horizon_s, help="planner horizon (s)")
     p.add_argument("--temperature", type=float, default=None,
                    help="fit the denoised label: candidates weighted by exp(−Δcost/T) (T in return units)")
+    p.add_argument("--label-seeds", type=int, default=d.label_seeds,
+                   help="planners with candidate seeds 0…K−1 labelling each state; the label is their average "
+                        "(denoised, at K times the cost; default 1)")
     p.add_argument("--residual-scale", type=float, default=d.residual_scale,
                    help="action = damping + scale · π (default 0.5; 1 copies the planner)")
     p.add_argument("--epochs", type=int, default=d.epochs, help="fitting epochs per round")
@@ -531,13 +561,16 @@ def run(args) -> int:
                               episode_s=args.episode_s, hs_m=tuple(args.hs), tp_s=tuple(args.tp),
                               seed=args.seed, beta=beta, n_candidates=args.candidates,
                               horizon_s=args.horizon_s, temperature=args.temperature,
-                              residual_scale=args.residual_scale, epochs=args.epochs, refit=args.refit,
+                              label_seeds=args.label_seeds, residual_scale=args.residual_scale,
+                              epochs=args.epochs, refit=args.refit,
                               refit_learning_rate=args.refit_learning_rate)
     if args.label_rate:
         result = label_rate(settings.n_candidates, settings.horizon_s, seed=settings.seed,
-                            temperature=settings.temperature, observations=settings.observations)
+                            temperature=settings.temperature, observations=settings.observations,
+                            label_seeds=settings.label_seeds)
         print(json.dumps(result) if args.json else
-              f"{result['labels_per_s']:.1f} labels/s ({result['n_candidates']} candidates, {result['horizon_s']:g} s "
+              f"{result['labels_per_s']:.1f} labels/s ({result['n_candidates']} candidates × {result['label_seeds']} "
+              f"seed(s), {result['horizon_s']:g} s "
               f"horizon; {result['labels']} labels in {result['wall_s']:.1f} s)")
         return 0
     results = args.results

@@ -33,6 +33,10 @@ DATASET_FORMAT = 1
 # The dataset
 # --------------------------------------------------------------------------------------------------
 FIELDS = ("obs", "damping", "residual", "denoised", "round", "episode_seed", "planner_acted")
+SEED_LABELS = "seed_labels"
+"""The optional field of labels averaged over K > 1 planner seeds (``label_seeds``): (n, K, 2), each seed's own
+target (its denoised residual with a temperature, its argmax otherwise); ``residual`` and ``denoised`` are
+then the averages over the seeds."""
 
 
 class Dataset:
@@ -49,7 +53,14 @@ class Dataset:
     def add_episode(self, rows: dict) -> None:
         for k in FIELDS:
             self.parts[k].append(np.asarray(rows[k]))
+        if SEED_LABELS in rows:
+            self.parts.setdefault(SEED_LABELS, []).append(np.asarray(rows[SEED_LABELS]))
         self.episodes += 1
+
+    @property
+    def label_seeds(self) -> int:
+        """How many planner seeds each label averages (1: a single planner's)."""
+        return int(self.parts[SEED_LABELS][0].shape[1]) if self.parts.get(SEED_LABELS) else 1
 
     def arrays(self) -> dict:
         out = {}
@@ -59,6 +70,8 @@ class Dataset:
             else:
                 out[k] = np.zeros((0, self.obs_dim) if k == "obs" else (0, 2) if k in ("damping", "residual",
                                                                                         "denoised") else (0,))
+        if self.parts.get(SEED_LABELS):
+            out[SEED_LABELS] = np.concatenate(self.parts[SEED_LABELS])
         return out
 
     def __len__(self) -> int:
@@ -81,6 +94,8 @@ class Dataset:
             ds = cls(int(data["obs"].shape[1]))
             for k in FIELDS:
                 ds.parts[k].append(np.asarray(data[k]))
+            if SEED_LABELS in data.files:
+                ds.parts[SEED_LABELS] = [np.asarray(data[SEED_LABELS])]
             ds.episodes, ds.rounds_done = int(data["episodes"]), int(data["rounds_done"])
         return ds
 
@@ -146,6 +161,24 @@ def targets(data: dict, settings: FitSettings) -> np.ndarray:
     """The regression target of π: the planner's residual (denoised with a temperature), clipped to [−1, 1]."""
     label = data["denoised"] if settings.temperature is not None else data["residual"]
     return np.clip(label, -1.0, 1.0)
+
+
+def label_reliability(seed_labels: np.ndarray) -> dict:
+    """How repeatable the labels are, from K ≥ 2 planner seeds' labels of the same states ((n, K, 2)): r, the
+    mean correlation between two seeds' labels per action (throttle, tab), is the share of one label's
+    variance that is a function of the state (a ceiling on any student's held-out R² against such labels);
+    the K-average's reliability is Kr/(1 + (K − 1)r). NaN where a label does not vary."""
+    labels = np.asarray(seed_labels, dtype=np.float64)
+    k = labels.shape[1]
+    if k < 2:
+        raise ValueError(f"label reliability needs labels of at least 2 planner seeds, not {k}")
+    r = np.full(2, np.nan)
+    for a in range(2):
+        pairs = [np.corrcoef(labels[:, i, a], labels[:, j, a])[0, 1] for i in range(k) for j in range(i + 1, k)
+                 if labels[:, i, a].std() > 0 and labels[:, j, a].std() > 0]
+        if pairs:
+            r[a] = float(np.mean(pairs))
+    return {"seeds": int(k), "single_label": r.tolist(), "average": (k * r / (1.0 + (k - 1) * r)).tolist()}
 
 
 def held_out_episodes(seeds, share: float) -> np.ndarray:

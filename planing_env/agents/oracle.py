@@ -221,3 +221,32 @@ class Label:
     denoised_action: np.ndarray | None
     weights: np.ndarray | None
     returns: np.ndarray
+
+
+class LabelEnsemble:
+    """Several planners labelling the same states, each with its own candidate seed (0 … ``n_seeds`` − 1) and
+    its own warm start: :meth:`label` returns their :class:`Label` s, the first planner's first. Random
+    shooting's label is partly the draw of its candidates: between two seeds the tab residuals correlated
+    0.58 in Hs 1.5 m, Tp 5 s (so 42% of a label's variance was the draw); the average of K seeds' labels has
+    reliability Kr/(1 + (K − 1)r) (Spearman–Brown). The first planner's action is the one to act on, so a
+    rollout's states are those of one planner whatever K (K = 1: the single planner, bit for bit)."""
+
+    def __init__(self, config: PlaningEnvConfig, n_seeds: int = 1, **planner):
+        if not (isinstance(n_seeds, (int, np.integer)) and 1 <= n_seeds <= 64):
+            raise ValueError(f"label_seeds = {n_seeds!r} is outside the valid range [1, 64]")
+        self.planners = [OracleController(config, seed=s, **planner) for s in range(int(n_seeds))]
+
+    @property
+    def horizon_steps(self) -> int:
+        return self.planners[0].horizon_steps
+
+    def attach(self, env) -> None:
+        for planner in self.planners:
+            planner.attach(env)
+
+    def reset(self, obs) -> None:
+        for planner in self.planners:
+            planner.reset(obs)
+
+    def label(self, obs, temperature: float | None = None) -> list[Label]:
+        return [planner.label(obs, temperature) for planner in self.planners]
