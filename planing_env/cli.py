@@ -557,12 +557,12 @@ def build_parser() -> argparse.ArgumentParser:
     train_arguments(p)
     p.set_defaults(func=cmd_train)
 
-    from .agents import distil
+    from .agents import distil_cli
 
     p = sub.add_parser("distil", help="distil mpc-oracle into a residual student on damping by DAgger (labels: "
                                       "the planner's action from every visited state)")
-    distil.add_arguments(p)
-    p.set_defaults(func=distil.run)
+    distil_cli.add_arguments(p)
+    p.set_defaults(func=distil_cli.run)
 
     p = sub.add_parser("reward-sweep", help="how the -v1 reward weights were chosen: a controller's return against "
                                             "its target speed in each sea")

@@ -3,6 +3,7 @@ planner's new labels falls across rounds, a student that loads and evaluates as 
 Ctrl-C, and training-side seeds only."""
 
 import json
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -149,6 +150,40 @@ def test_label_reliability_is_spearman_brown_on_a_known_case():
     assert reliability["average"] == pytest.approx([0.8, 16 / 17], abs=0.01)
     with pytest.raises(ValueError, match="at least 2 planner seeds"):
         label_reliability(labels[:, :1])
+
+
+def test_a_tab_quantile_fits_a_quantile_of_a_bang_bang_label_not_its_mean():
+    """The planner's tab label in a state it cannot time is near bang-bang: its mean is a bias neither label
+    is, its τ-quantile one of the two. A tab label of +1 with probability 0.6 and −1 otherwise, whatever the
+    state: MSE fits 0.2, τ = 0.3 fits −1 (below P(−1) = 0.4), τ = 0.7 fits +1; the throttle is fitted by
+    MSE either way."""
+    settings = D.DistilSettings(epochs=30, **{k: v for k, v in SMOKE.items() if k != "epochs"})
+    config = settings.config()
+    rng = np.random.default_rng(0)
+    n = 3000
+    obs = rng.standard_normal((n, D.PlaningHullEnv(config=config).observation_space.shape[0])).astype(np.float32)
+    residual = np.stack([np.full(n, 0.25), np.where(rng.random(n) < 0.6, 1.0, -1.0)], axis=1)
+    data = {"obs": obs, "residual": residual, "denoised": np.full((n, 2), np.nan),
+            "episode_seed": np.repeat(np.arange(30), n // 30)}
+    fitted = {}
+    for tau in (None, 0.3, 0.7):
+        model = D.make_student(config, seed=1)
+        result = D.fit(model, data, replace(settings, tab_quantile=tau), seed=1)
+        assert ("held_out_loss" in result) == (tau is not None) and len(result["held_out_r2"]) == 2
+        fitted[tau] = D.student_residual(model, result["normaliser"](obs)).mean(axis=0)
+    assert fitted[None] == pytest.approx([0.25, 0.2], abs=0.08)
+    assert fitted[0.3][1] < -0.6 and fitted[0.7][1] > 0.6  # (the network also fits some of the draws)
+    assert fitted[0.3][0] == pytest.approx(0.25, abs=0.08) and fitted[0.7][0] == pytest.approx(0.25, abs=0.08)
+    import torch
+
+    from planing_env.agents.imitation import fit_loss
+
+    error = torch.tensor([[0.0, 0.5], [0.0, -0.5]])  # label − π = −0.5 and +0.5: τ = 0.5 is the absolute error
+    assert fit_loss(error * 0, error, 0.5).tolist() == pytest.approx([0.0, 0.5])
+    assert fit_loss(error * 0, error, 0.2).tolist() == pytest.approx([0.0, 0.5])  # 2·(0.2·0.5 + 0.8·0.5)/2
+    for bad in (0.0, 1.0, float("nan")):
+        with pytest.raises(ValueError, match="tab_quantile"):
+            D.DistilSettings(tab_quantile=bad)
 
 
 def test_every_fit_holds_out_the_same_episodes():

@@ -26,6 +26,7 @@ class FitSettings(Protocol):
     batch_size: int
     learning_rate: float
     validation_share: float
+    tab_quantile: float | None
 
 DATASET_FORMAT = 1
 
@@ -195,11 +196,28 @@ def held_out_episodes(seeds, share: float) -> np.ndarray:
     return held
 
 
+def fit_loss(pred, target, tab_quantile: float | None):
+    """The fit's loss per action (throttle, tab), each a mean over the rows: the squared error, or, with a
+    ``tab_quantile`` τ, twice the pinball loss max(τe, (τ − 1)e) of the tab's error e = label − π (τ = 0.5:
+    the absolute error). π then fits the τ-quantile of the planner's tab label in each state instead of its
+    mean: τ < 0.5 deflects the tab less where the labels disagree (a near-bang-bang tab the student
+    cannot time, whose mean is a bias that buries the bow in a steep sea)."""
+    import torch
+
+    squared = ((pred - target) ** 2).mean(dim=0)
+    if tab_quantile is None:
+        return squared
+    error = target[:, 1] - pred[:, 1]
+    pinball = 2.0 * torch.maximum(tab_quantile * error, (tab_quantile - 1.0) * error).mean()
+    return torch.stack([squared[0], pinball])
+
+
 def fit(model, data: dict, settings: FitSettings, seed: int = 0) -> dict:
-    """Fit π's mean-action network on the whole dataset by MSE (Adam, minibatches), from its current
-    weights, keeping the epoch with the least error on a held-out share (whole episodes held out, the same
-    in every fit: :func:`held_out_episodes`; so the error is of states from seas no fit saw). ``seed``
-    orders the minibatches. Returns the fit's figures."""
+    """Fit π's mean-action network on the whole dataset (Adam, minibatches; the loss :func:`fit_loss`, MSE
+    unless ``settings.tab_quantile``), from its current weights, keeping the epoch with the least loss on a
+    held-out share (whole episodes held out, the same in every fit: :func:`held_out_episodes`; so the error
+    is of states from seas no fit saw). ``seed`` orders the minibatches. Returns the fit's figures (the
+    held-out MSE and R² whatever the loss)."""
     import torch
 
     obs, y = data["obs"], targets(data, settings)
@@ -218,20 +236,27 @@ def fit(model, data: dict, settings: FitSettings, seed: int = 0) -> dict:
     params = [*policy.mlp_extractor.policy_net.parameters(), *policy.action_net.parameters()]
     optimiser = torch.optim.Adam(params, lr=settings.learning_rate)
     generator = torch.Generator().manual_seed(seed)
+    quantile = getattr(settings, "tab_quantile", None)
 
-    def val_error():
+    def val_error():  # the held-out loss per action (with a tab quantile: not the MSE)
         with torch.no_grad():
-            pred = torch.clamp(_mean_action(policy, xv), -1.0, 1.0)
-            return ((pred - yv) ** 2).mean(dim=0).numpy()
+            return fit_loss(torch.clamp(_mean_action(policy, xv), -1.0, 1.0), yv, quantile).numpy()
+
+    def val_mse():
+        with torch.no_grad():
+            return ((torch.clamp(_mean_action(policy, xv), -1.0, 1.0) - yv) ** 2).mean(dim=0).numpy()
 
     best_err, best_state, best_epoch = val_error(), _actor_state(policy), 0
-    start_err = best_err.copy()
+    start_err, start_mse = best_err.copy(), val_mse()
     try:
         for epoch in range(1, settings.epochs + 1):
             order = torch.randperm(len(xt), generator=generator)
             for i in range(0, len(xt), settings.batch_size):
                 idx = order[i:i + settings.batch_size]
-                loss = ((_mean_action(policy, xt[idx]) - yt[idx]) ** 2).mean()
+                if quantile is None:
+                    loss = ((_mean_action(policy, xt[idx]) - yt[idx]) ** 2).mean()
+                else:
+                    loss = fit_loss(_mean_action(policy, xt[idx]), yt[idx], quantile).mean()
                 optimiser.zero_grad()
                 loss.backward()
                 optimiser.step()
@@ -244,9 +269,13 @@ def fit(model, data: dict, settings: FitSettings, seed: int = 0) -> dict:
         raise
     _load_actor_state(policy, best_state)
     var = y[val].var(axis=0)
-    return {"labels": int(len(obs)), "held_out": int(val.sum()), "best_epoch": best_epoch,
-            "held_out_mse": best_err.tolist(), "held_out_mse_before": start_err.tolist(),
-            "held_out_r2": (1.0 - best_err / np.maximum(var, 1e-12)).tolist(), "normaliser": normaliser}
+    mse = val_mse()
+    out = {"labels": int(len(obs)), "held_out": int(val.sum()), "best_epoch": best_epoch,
+           "held_out_mse": mse.tolist(), "held_out_mse_before": start_mse.tolist(),
+           "held_out_r2": (1.0 - mse / np.maximum(var, 1e-12)).tolist(), "normaliser": normaliser}
+    if quantile is not None:
+        out.update(held_out_loss=best_err.tolist(), held_out_loss_before=start_err.tolist(), tab_quantile=quantile)
+    return out
 
 
 def _actor_state(policy) -> dict:
