@@ -108,6 +108,11 @@ def test_a_smoke_distillation_learns_loads_evaluates_and_resumes(tmp_path, capsy
     assert (tmp_path / "cli" / "evaluation" / "student_smoke.json").is_file()
     with pytest.raises(ValueError, match="dataset"):
         D.distil(tmp_path / "nothing", D.DistilSettings(rounds=0, **SMOKE))
+    # A shipped dataset is recorded by its zoo name, not by this machine's path to it.
+    D.distil(tmp_path / "zoo", D.DistilSettings(rounds=0, **dict(SMOKE, epochs=1)),
+             dataset=D.shipped_dataset("distil_standard"))
+    record = json.loads((tmp_path / "zoo" / "train_info.json").read_text())["distillation"]
+    assert record["rounds"][0]["source"] == "zoo:distil_standard"
     with pytest.raises(ValueError, match="observations"):  # labels of another observation set
         D.distil(tmp_path / "other", D.DistilSettings(rounds=0, observations="instrumented", **SMOKE),
                  dataset=out / D.DATASET)

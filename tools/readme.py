@@ -67,10 +67,12 @@ students' nose-dive there (Hs 1.5 m, Tp 5 s) is why they got a fifth DAgger roun
 choice of a model. 6353 was fixed on 2026-12-21 before anything ran on it: the eased student's threshold
 was chosen on training-side grids, but after two of its candidates had run on the standard grid, so
 6353 (with 4271 and 8111, where nothing eased had run) is where it is judged."""
-DISTILLED = ("distil_standard", "distil_instrumented", "distil_privileged", "distil_standard_eased")
-"""The shipped students of `planing-env distil`, one per track (planing_env/agents/zoo/<name>/), and the
-standard one on a base that eases its speed on bow slams."""
-SHIFTED = ("distil_standard", "distil_instrumented", "distil_standard_eased")
+DISTILLED = ("distil_standard", "distil_instrumented", "distil_privileged", "distil_standard_eased",
+             "distil_standard_cautious")
+"""The shipped students of `planing-env distil`, one per track (planing_env/agents/zoo/<name>/), the
+standard one on a base that eases its speed on bow slams, and the standard one's labels fitted with the
+tab's 0.3-quantile instead of its mean (`--tab-quantile 0.3`)."""
+SHIFTED = ("distil_standard", "distil_instrumented", "distil_standard_eased", "distil_standard_cautious")
 """The students evaluated on every shifted grid (the standard and instrumented rungs' goal asks for it)."""
 TAB_FREE_DAMPING = "damping:tab_base_rad=0,k_pitch=0"
 """damping without its tab bias and trim term (only the pitch-rate tab left): what taking the tabs away buys."""
@@ -700,6 +702,7 @@ def _pooled_goal_rows(files: list, bars: dict) -> list[str]:
 
 
 LADDER = (("standard", "zoo:distil_standard"), ("standard", "zoo:distil_standard_eased"),
+          ("standard", "zoo:distil_standard_cautious"),
           ("standard", "zoo:finetuned_standard"),
           ("instrumented", "zoo:distil_instrumented"), ("instrumented", "zoo:finetuned_instrumented"),
           ("privileged", "zoo:distil_privileged"))

@@ -324,7 +324,7 @@ def distil(out_dir: str | Path, settings: DistilSettings | None = None, *, resum
         normaliser = result.pop("normaliser")
         # The labels' own history (a given dataset's rounds and episodes), then this fit.
         history.append({"round": "fit", "beta": None, "new_labels": 0, **result,
-                        "source": None if source is None else str(source),
+                        "source": None if source is None else _dataset_name(source),
                         "source_rounds_done": dataset.rounds_done, "source_episodes": dataset.episodes})
 
     seas = [(hs, tp) for hs in settings.hs_m for tp in settings.tp_s]
@@ -454,6 +454,16 @@ def _save_student(model, normaliser, config, settings, out: Path, history, label
         folder.mkdir(exist_ok=True)
         model.save(folder / f"{ALGO}_{labels}_steps.zip")
         normaliser.save(config, folder / f"{ALGO}_vecnormalize_{labels}_steps.pkl")
+
+
+def _dataset_name(path: Path) -> str:
+    """``zoo:NAME`` for a shipped dataset (a record names it so, not by this machine's path), else the path."""
+    try:
+        if path.resolve() == shipped_dataset(path.parent.name).resolve():
+            return f"zoo:{path.parent.name}"
+    except ValueError:
+        pass
+    return str(path)
 
 
 def shipped_dataset(name: str) -> Path:
