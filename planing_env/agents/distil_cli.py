@@ -91,12 +91,11 @@ def run(args) -> int:
                               refit_learning_rate=args.refit_learning_rate)
     if args.label_rate:
         result = D.label_rate(settings.n_candidates, settings.horizon_s, seed=settings.seed,
-                            temperature=settings.temperature, observations=settings.observations,
-                            label_seeds=settings.label_seeds)
+                              temperature=settings.temperature, observations=settings.observations,
+                              label_seeds=settings.label_seeds)
         print(json.dumps(result) if args.json else
               f"{result['labels_per_s']:.1f} labels/s ({result['n_candidates']} candidates × {result['label_seeds']} "
-              f"seed(s), {result['horizon_s']:g} s "
-              f"horizon; {result['labels']} labels in {result['wall_s']:.1f} s)")
+              f"seed(s), {result['horizon_s']:g} s horizon; {result['labels']} labels in {result['wall_s']:.1f} s)")
         return 0
     results = args.results
     if results and args.evaluate == "none":
