@@ -227,7 +227,9 @@ def resolve_policy(spec, config: PlaningEnvConfig) -> Policy:
                 return OracleController(config, **options)
             return make_controller(name, config, **options)
         if str(spec).endswith(".zip"):
-            return SB3Policy(spec, config)
+            from .shield import shielded  # a model with a nose-dive shield in its record runs behind it
+
+            return shielded(SB3Policy(spec, config), spec)
         raise ValueError(f"controller {str(spec)!r} is not one of {sorted(CONTROLLERS) + [ORACLE_NAME]} nor a path "
                          "to an SB3 .zip")
     if hasattr(spec, "predict"):
