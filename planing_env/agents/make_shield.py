@@ -35,7 +35,8 @@ def rollouts(model_path: str | Path, episodes: int, seed: int = SHIELD_SEED_BASE
     if not (isinstance(episodes, int) and 5 <= episodes <= 100_000):
         raise ValueError(f"episodes = {episodes!r} is outside the valid range [5, 100000]")
     if not 0 <= seed or seed + episodes > EVAL_SEED_BASE:
-        raise ValueError(f"seeds {seed}…{seed + episodes - 1} must stay below the evaluation's {EVAL_SEED_BASE}")
+        raise ValueError(f"seed = {seed}: the rollouts' seeds {seed}…{seed + episodes - 1} must lie in "
+                         f"[0, {EVAL_SEED_BASE}) (training side; the evaluation's start at {EVAL_SEED_BASE})")
     config = config_for_id(BENCHMARK_ENV_ID).with_changes(episode_s=episode_s, sea="irregular", spectrum="jonswap")
     policy = resolve_policy(str(model_path), config)
     config = config.with_changes(**getattr(policy, "observation_changes", {}))

@@ -10,9 +10,13 @@ nose-dives warned 1–3 s ahead; the share of the other time flagged) are in the
 
 Measured with the shipped students (2026-12-25): from the standard sensors a nose-dive 2 s ahead is hardly
 predictable (held-out AUC 0.6), but with the wave radar (the instrumented track) it is (AUC 0.97): the
-radar sees the crest the bow will bury in. A shielded policy is saved as a model beside its shield
-(``<stem>_shield.npz``, the record's ``shield`` entry); :func:`shielded` wraps any model whose record has one,
-so ``evaluate``, ``curve`` and the zoo run it as they run the model.
+radar sees the crest the bow will bury in. Behind the shield (2 s, threshold 0.8) the instrumented student
+nose-dived less often in Hs 1.5 m, Tp 5 s, but no less often than at a smaller residual scale with about the
+same bow accelerations: along the comfort–safety trade, not off it (README).
+
+A shielded policy is saved as a model beside its shield (``<stem>_shield.npz``, the record's ``shield``
+entry); :func:`shielded` wraps any model whose record has one, so ``evaluate``, ``curve`` and the zoo run it
+as they run the model.
 
 Making one (the rollouts, the labels, the fit): :mod:`planing_env.agents.make_shield`,
 
