@@ -35,8 +35,9 @@ SHIELD_ACTION = np.array([-1.0, -1.0], dtype=np.float32)
 
 
 class NoseDiveRisk:
-    """P(a nose-dive within ``horizon_s``) from one observation: a 2×64 tanh network on standardised inputs,
-    evaluated in numpy (deterministic, no torch in the control loop)."""
+    """P(a nose-dive within ``horizon_s``) from one observation: a tanh network (the fitted one is 2×64) on
+    standardised inputs with a logistic output, evaluated in numpy (deterministic, no torch in the control
+    loop)."""
 
     def __init__(self, layers, mean, std, horizon_s: float):
         self.layers = [(np.asarray(w, np.float64), np.asarray(b, np.float64)) for w, b in layers]
@@ -49,7 +50,7 @@ class NoseDiveRisk:
             x = x @ w.T + b
             if i < len(self.layers) - 1:
                 x = np.tanh(x)
-        return 1.0 / (1.0 + np.exp(-x[:, 0]))
+        return 0.5 * (1.0 + np.tanh(0.5 * x[:, 0]))  # the logistic function, without exp's overflow
 
     def save(self, path: Path) -> None:
         arrays = {f"w{i}": w for i, (w, _) in enumerate(self.layers)}
