@@ -8,7 +8,7 @@ import sys
 import time
 from pathlib import Path
 
-from . import distil as D
+from . import distil as D  # D.label_rate is looked up when called, so a test can stub the planner's work
 from .distil import DATASET, OBSERVATION_SETS, REFITS, DistilSettings, distil, shipped_dataset
 from .evaluate import EVAL_SEED_BASE, GRIDS
 

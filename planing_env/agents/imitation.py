@@ -236,18 +236,17 @@ def fit(model, data: dict, settings: FitSettings, seed: int = 0) -> dict:
     params = [*policy.mlp_extractor.policy_net.parameters(), *policy.action_net.parameters()]
     optimiser = torch.optim.Adam(params, lr=settings.learning_rate)
     generator = torch.Generator().manual_seed(seed)
-    quantile = getattr(settings, "tab_quantile", None)
+    quantile = settings.tab_quantile
 
-    def val_error():  # the held-out loss per action (with a tab quantile: not the MSE)
+    def val_error(loss_quantile=quantile):  # the held-out loss per action (with a tab quantile: not the MSE)
         with torch.no_grad():
-            return fit_loss(torch.clamp(_mean_action(policy, xv), -1.0, 1.0), yv, quantile).numpy()
+            return fit_loss(torch.clamp(_mean_action(policy, xv), -1.0, 1.0), yv, loss_quantile).numpy()
 
-    def val_mse():
-        with torch.no_grad():
-            return ((torch.clamp(_mean_action(policy, xv), -1.0, 1.0) - yv) ** 2).mean(dim=0).numpy()
+    def val_mse():  # the MSE whatever the loss (without a quantile it is the loss itself)
+        return val_error(None) if quantile is not None else best_err
 
     best_err, best_state, best_epoch = val_error(), _actor_state(policy), 0
-    start_err, start_mse = best_err.copy(), val_mse()
+    start_err, start_mse = best_err.copy(), val_mse().copy()
     try:
         for epoch in range(1, settings.epochs + 1):
             order = torch.randperm(len(xt), generator=generator)
