@@ -191,6 +191,67 @@ def test_a_tab_quantile_fits_a_quantile_of_a_bang_bang_label_not_its_mean():
             D.DistilSettings(tab_quantile=bad)
 
 
+def test_each_label_records_the_planners_advantage_over_damping(tmp_path):
+    """The dataset keeps, per state, the planner's horizon return of its best candidate minus that of its zero
+    residual (damping alone from that state), recomputed here from a fresh planner at the first state; a
+    dataset that has none (shipped before it) loads as it was."""
+    from planing_env.agents.imitation import ADVANTAGE
+    from planing_env.agents.oracle import OracleController
+
+    small = dict(SMOKE, episodes_per_round=2, episode_s=3.0)
+    settings = D.DistilSettings(rounds=1, temperature=0.1, **small)
+    D.distil(tmp_path / "run", settings)
+    data = D.Dataset.load(tmp_path / "run" / D.DATASET, settings).arrays()
+    advantage = data[ADVANTAGE]
+    assert advantage.shape == (len(data["obs"]),) and (advantage >= 0).all() and advantage.max() > 0
+    env = PlaningHullEnv(config=settings.config())
+    obs, _ = env.reset(seed=settings.seed, options={"hs_m": 1.0, "tp_s": 5.0})
+    planner = OracleController(env.config, n_candidates=settings.n_candidates, horizon_s=settings.horizon_s)
+    planner.attach(env)
+    planner.reset(obs)
+    label = planner.label(obs, 0.1)
+    assert advantage[0] == pytest.approx(label.returns.max() - label.returns[0], rel=1e-12)
+    assert np.allclose(data["obs"][0], obs)
+    shipped = D.Dataset.load(D.shipped_dataset("distil_standard"), D.DistilSettings()).arrays()
+    assert ADVANTAGE not in shipped and len(shipped["obs"]) > 0
+
+
+def test_a_cost_sensitive_fit_follows_the_labels_where_they_matter_most():
+    """AggreVaTe's weighting: states the student cannot tell apart, labelled +1 where following the planner is
+    worth 9 and −1 where it is worth 1, half each. The plain fit regresses their mean 0; weighted by the
+    advantage (λ = 1) the student follows the label that matters, (9 − 1)/(9 + 1) = 0.8; λ = 0.5 weights
+    them 0.5 + 0.5·9/5 = 1.4 and 0.5 + 0.5·1/5 = 0.6 (mean advantage 5), so (1.4 − 0.6)/2 = 0.4. The held-out
+    MSE is still the unweighted one, beside the weighted loss."""
+    from planing_env.agents.imitation import ADVANTAGE, sample_weights
+
+    settings = D.DistilSettings(epochs=30, **{k: v for k, v in SMOKE.items() if k != "epochs"})
+    config = settings.config()
+    rng = np.random.default_rng(0)
+    n = 3000
+    obs = rng.standard_normal((n, D.PlaningHullEnv(config=config).observation_space.shape[0])).astype(np.float32)
+    matters = rng.random(n) < 0.5
+    residual = np.stack([np.full(n, 0.25), np.where(matters, 1.0, -1.0)], axis=1)
+    data = {"obs": obs, "residual": residual, "denoised": np.full((n, 2), np.nan),
+            "episode_seed": np.repeat(np.arange(30), n // 30), ADVANTAGE: np.where(matters, 9.0, 1.0)}
+    assert sample_weights(data, None) is None
+    assert sample_weights(data, 1.0).mean() == pytest.approx(1.0)
+    fitted = {}
+    for weight in (None, 0.5, 1.0):
+        model = D.make_student(config, seed=1)
+        result = D.fit(model, data, replace(settings, advantage_weight=weight), seed=1)
+        assert ("held_out_loss" in result) == (weight is not None)
+        fitted[weight] = D.student_residual(model, result["normaliser"](obs)).mean(axis=0)
+    assert fitted[None][1] == pytest.approx(0.0, abs=0.1)
+    assert fitted[0.5][1] == pytest.approx(0.4, abs=0.1) and fitted[1.0][1] == pytest.approx(0.8, abs=0.1)
+    assert all(f[0] == pytest.approx(0.25, abs=0.08) for f in fitted.values())  # the throttle label is one
+    with pytest.raises(ValueError, match="advantage_weight needs a dataset with the planner's advantages"):
+        D.fit(D.make_student(config, seed=1), {k: v for k, v in data.items() if k != ADVANTAGE},
+              replace(settings, advantage_weight=1.0))
+    for bad in (0.0, 1.5, float("nan")):
+        with pytest.raises(ValueError, match="advantage_weight"):
+            D.DistilSettings(advantage_weight=bad)
+
+
 def test_every_fit_holds_out_the_same_episodes():
     """An episode is held out in every fit or in none, so a warm refit's held-out error is of states the old
     student never trained on (a split drawn afresh per fit made it optimistic: the refit kept epoch 0)."""

@@ -49,7 +49,18 @@ import numpy as np
 from ..envs import PlaningEnvConfig, PlaningHullEnv
 from ..envs.config import config_for_id
 from .evaluate import BENCHMARK_ENV_ID, EVAL_SEED_BASE, vecnormalize_path
-from .imitation import FIELDS, SEED_LABELS, Dataset, Normaliser, fit, make_student, student_residual, targets
+from .imitation import (
+    ADVANTAGE,
+    FIELDS,
+    OPTIONAL_FIELDS,
+    SEED_LABELS,
+    Dataset,
+    Normaliser,
+    fit,
+    make_student,
+    student_residual,
+    targets,
+)
 
 LOOKAHEAD_STEP_S = 0.5
 
@@ -105,6 +116,7 @@ class DistilSettings:
     temperature: float | None = None  # fit the denoised label (cost-weighted candidates) instead of the argmax
     label_seeds: int = 1  # planners (candidate seeds) labelling each state; the label is their average
     tab_quantile: float | None = None  # fit the tab's τ-quantile instead of its mean (imitation.fit_loss)
+    advantage_weight: float | None = None  # λ of the cost-sensitive fit (imitation.sample_weights)
     residual_scale: float = 0.5
     epochs: int = 40
     batch_size: int = 256
@@ -134,6 +146,8 @@ class DistilSettings:
             _number("temperature", self.temperature, 1e-9, 1e9)
         if self.tab_quantile is not None:
             _number("tab_quantile", self.tab_quantile, 0.01, 0.99)
+        if self.advantage_weight is not None:
+            _number("advantage_weight", self.advantage_weight, 1e-6, 1.0)
         if not self.beta or any(not 0.0 <= b <= 1.0 for b in self.beta):
             raise ValueError(f"beta = {self.beta!r}: each planner share must lie in [0, 1]")
         if not (isinstance(self.seed, (int, np.integer)) and 0 <= self.seed < EVAL_SEED_BASE):
@@ -186,7 +200,7 @@ def rollout(env, labeller, settings: DistilSettings, beta: float, seed: int, hs:
     """One episode under the β-mixture, every state labelled by the planner. Returns the dataset rows."""
     obs, _ = env.reset(seed=int(seed), options={"hs_m": hs, "tp_s": tp})
     labeller.reset(obs)
-    rows = {k: [] for k in (*FIELDS, SEED_LABELS)}
+    rows = {k: [] for k in (*FIELDS, *OPTIONAL_FIELDS)}
     steps = 0
     while True:
         labels = labeller.label(obs, settings.temperature)
@@ -208,6 +222,7 @@ def rollout(env, labeller, settings: DistilSettings, beta: float, seed: int, hs:
         if len(labels) > 1:
             rows[SEED_LABELS].append(denoised if settings.temperature is not None else residuals)
         rows["planner_acted"].append(planner_acts)
+        rows[ADVANTAGE].append(float(label.returns.max() - label.returns[0]))  # candidate 0: the zero residual
         obs, _, terminated, truncated, info = env.step(action.astype(np.float32))
         steps += 1
         if on_step is not None:

@@ -46,6 +46,9 @@ def add_arguments(p) -> None:
     p.add_argument("--tab-quantile", type=float, default=None, metavar="TAU",
                    help="fit the τ-quantile of the planner's tab label (pinball loss, τ in [0.01, 0.99]) instead of "
                         "its mean: τ < 0.5 deflects the tabs less where the labels disagree (default: the mean)")
+    p.add_argument("--advantage-weight", type=float, default=None, metavar="LAMBDA",
+                   help="cost-sensitive fit: weight each state by (1 − λ) + λ·A/mean(A), A the planner's advantage "
+                        "over damping there (λ in (0, 1]; datasets labelled since 2026-12-25; default: unweighted)")
     p.add_argument("--label-seeds", type=int, default=d.label_seeds,
                    help="planners with candidate seeds 0…K−1 labelling each state; the label is their average "
                         "(denoised, at K times the cost; default 1)")
@@ -87,6 +90,7 @@ def run(args) -> int:
                               seed=args.seed, beta=beta, n_candidates=args.candidates,
                               horizon_s=args.horizon_s, temperature=args.temperature,
                               label_seeds=args.label_seeds, tab_quantile=args.tab_quantile,
+                              advantage_weight=args.advantage_weight,
                               residual_scale=args.residual_scale, epochs=args.epochs, refit=args.refit,
                               refit_learning_rate=args.refit_learning_rate)
     if args.label_rate:

@@ -27,6 +27,7 @@ class FitSettings(Protocol):
     learning_rate: float
     validation_share: float
     tab_quantile: float | None
+    advantage_weight: float | None
 
 DATASET_FORMAT = 1
 
@@ -38,6 +39,13 @@ SEED_LABELS = "seed_labels"
 """The optional field of labels averaged over K > 1 planner seeds (``label_seeds``): (n, K, 2), each seed's own
 target (its denoised residual with a temperature, its argmax otherwise); ``residual`` and ``denoised`` are
 then the averages over the seeds."""
+ADVANTAGE = "advantage"
+"""The optional field (n,) of how much the planner's action matters in each state: the first planner's horizon
+return of its best candidate minus that of its zero residual (``damping`` alone from this state), in the
+reward's units, ≥ 0. Large where ``damping`` would end the run within the horizon (the making way forfeited)
+or slam hard; near 0 where the planner cannot improve on it. Cost-sensitive imitation weights the fit by it
+(AggreVaTe: Ross & Bagnell 2014)."""
+OPTIONAL_FIELDS = (SEED_LABELS, ADVANTAGE)
 
 
 class Dataset:
@@ -54,8 +62,9 @@ class Dataset:
     def add_episode(self, rows: dict) -> None:
         for k in FIELDS:
             self.parts[k].append(np.asarray(rows[k]))
-        if SEED_LABELS in rows:
-            self.parts.setdefault(SEED_LABELS, []).append(np.asarray(rows[SEED_LABELS]))
+        for k in OPTIONAL_FIELDS:
+            if k in rows:
+                self.parts.setdefault(k, []).append(np.asarray(rows[k]))
         self.episodes += 1
 
     @property
@@ -73,6 +82,8 @@ class Dataset:
                                                                                         "denoised") else (0,))
         if self.parts.get(SEED_LABELS):
             out[SEED_LABELS] = np.concatenate(self.parts[SEED_LABELS])
+        if self.parts.get(ADVANTAGE) and sum(len(p) for p in self.parts[ADVANTAGE]) == len(self):
+            out[ADVANTAGE] = np.concatenate(self.parts[ADVANTAGE])  # only when every state has one
         return out
 
     def __len__(self) -> int:
@@ -95,8 +106,9 @@ class Dataset:
             ds = cls(int(data["obs"].shape[1]))
             for k in FIELDS:
                 ds.parts[k].append(np.asarray(data[k]))
-            if SEED_LABELS in data.files:
-                ds.parts[SEED_LABELS] = [np.asarray(data[SEED_LABELS])]
+            for k in OPTIONAL_FIELDS:
+                if k in data.files:
+                    ds.parts[k] = [np.asarray(data[k])]
             ds.episodes, ds.rounds_done = int(data["episodes"]), int(data["rounds_done"])
         return ds
 
@@ -196,20 +208,39 @@ def held_out_episodes(seeds, share: float) -> np.ndarray:
     return held
 
 
-def fit_loss(pred, target, tab_quantile: float | None):
-    """The fit's loss per action (throttle, tab), each a mean over the rows: the squared error, or, with a
-    ``tab_quantile`` τ, twice the pinball loss max(τe, (τ − 1)e) of the tab's error e = label − π (τ = 0.5:
-    the absolute error). π then fits the τ-quantile of the planner's tab label in each state instead of its
-    mean: τ < 0.5 deflects the tab less where the labels disagree (a near-bang-bang tab the student
-    cannot time, whose mean is a bias that buries the bow in a steep sea)."""
+def fit_loss(pred, target, tab_quantile: float | None, weight=None):
+    """The fit's loss per action (throttle, tab), each a mean over the rows (weighted by ``weight``, (n,) of
+    mean about 1, if given): the squared error, or, with a ``tab_quantile`` τ, twice the pinball loss
+    max(τe, (τ − 1)e) of the tab's error e = label − π (τ = 0.5: the absolute error). π then fits the
+    τ-quantile of the planner's tab label in each state instead of its mean: τ < 0.5 deflects the tab less
+    where the labels disagree (a near-bang-bang tab the student cannot time, whose mean is a bias that buries
+    the bow in a steep sea)."""
     import torch
 
-    squared = ((pred - target) ** 2).mean(dim=0)
-    if tab_quantile is None:
-        return squared
-    error = target[:, 1] - pred[:, 1]
-    pinball = 2.0 * torch.maximum(tab_quantile * error, (tab_quantile - 1.0) * error).mean()
-    return torch.stack([squared[0], pinball])
+    per_row = (pred - target) ** 2
+    if tab_quantile is not None:
+        error = target[:, 1] - pred[:, 1]
+        per_row = torch.stack([per_row[:, 0], 2.0 * torch.maximum(tab_quantile * error, (tab_quantile - 1.0) * error)],
+                              dim=1)
+    if weight is None:
+        return per_row.mean(dim=0)
+    return (weight[:, None] * per_row).sum(dim=0) / weight.sum()
+
+
+def sample_weights(data: dict, advantage_weight: float | None) -> np.ndarray | None:
+    """Cost-sensitive weights of the fit's rows, (1 − λ) + λ·A/mean(A) with λ = ``advantage_weight`` and A the
+    planner's advantage over ``damping`` in each state (:data:`ADVANTAGE`): λ = 1 weights each state by what
+    following the planner there is worth (AggreVaTe's cost-sensitive imitation, Ross & Bagnell 2014), λ → 0 is
+    the plain fit. None (no weights) without λ."""
+    if advantage_weight is None:
+        return None
+    if ADVANTAGE not in data:
+        raise ValueError("advantage_weight needs a dataset with the planner's advantages (labelled by planing-env "
+                         "0.2's distil after 2026-12-25; the dataset has none)")
+    advantage = np.maximum(np.asarray(data[ADVANTAGE], dtype=np.float64), 0.0)
+    if not advantage.mean() > 0.0:
+        raise ValueError("advantage_weight: every state's advantage is 0, so it gives no weights")
+    return (1.0 - advantage_weight) + advantage_weight * advantage / advantage.mean()
 
 
 def fit(model, data: dict, settings: FitSettings, seed: int = 0) -> dict:
@@ -237,13 +268,18 @@ def fit(model, data: dict, settings: FitSettings, seed: int = 0) -> dict:
     optimiser = torch.optim.Adam(params, lr=settings.learning_rate)
     generator = torch.Generator().manual_seed(seed)
     quantile = settings.tab_quantile
+    weight = sample_weights(data, settings.advantage_weight)
+    wt = wv = None
+    if weight is not None:
+        wt, wv = torch.as_tensor(weight[~val], dtype=torch.float32), torch.as_tensor(weight[val], dtype=torch.float32)
+    plain = quantile is None and weight is None  # the loss is the MSE
 
-    def val_error(loss_quantile=quantile):  # the held-out loss per action (with a tab quantile: not the MSE)
+    def val_error(loss_quantile=quantile, loss_weight=wv):  # the held-out loss per action
         with torch.no_grad():
-            return fit_loss(torch.clamp(_mean_action(policy, xv), -1.0, 1.0), yv, loss_quantile).numpy()
+            return fit_loss(torch.clamp(_mean_action(policy, xv), -1.0, 1.0), yv, loss_quantile, loss_weight).numpy()
 
-    def val_mse():  # the MSE whatever the loss (without a quantile it is the loss itself)
-        return val_error(None) if quantile is not None else best_err
+    def val_mse():  # the unweighted MSE whatever the loss (the plain fit's loss itself)
+        return best_err if plain else val_error(None, None)
 
     best_err, best_state, best_epoch = val_error(), _actor_state(policy), 0
     start_err, start_mse = best_err.copy(), val_mse().copy()
@@ -252,10 +288,11 @@ def fit(model, data: dict, settings: FitSettings, seed: int = 0) -> dict:
             order = torch.randperm(len(xt), generator=generator)
             for i in range(0, len(xt), settings.batch_size):
                 idx = order[i:i + settings.batch_size]
-                if quantile is None:
+                if plain:
                     loss = ((_mean_action(policy, xt[idx]) - yt[idx]) ** 2).mean()
                 else:
-                    loss = fit_loss(_mean_action(policy, xt[idx]), yt[idx], quantile).mean()
+                    loss = fit_loss(_mean_action(policy, xt[idx]), yt[idx], quantile,
+                                    None if wt is None else wt[idx]).mean()
                 optimiser.zero_grad()
                 loss.backward()
                 optimiser.step()
@@ -272,8 +309,12 @@ def fit(model, data: dict, settings: FitSettings, seed: int = 0) -> dict:
     out = {"labels": int(len(obs)), "held_out": int(val.sum()), "best_epoch": best_epoch,
            "held_out_mse": mse.tolist(), "held_out_mse_before": start_mse.tolist(),
            "held_out_r2": (1.0 - mse / np.maximum(var, 1e-12)).tolist(), "normaliser": normaliser}
+    if not plain:
+        out.update(held_out_loss=best_err.tolist(), held_out_loss_before=start_err.tolist())
     if quantile is not None:
-        out.update(held_out_loss=best_err.tolist(), held_out_loss_before=start_err.tolist(), tab_quantile=quantile)
+        out["tab_quantile"] = quantile
+    if weight is not None:
+        out["advantage_weight"] = settings.advantage_weight
     return out
 
 
