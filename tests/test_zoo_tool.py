@@ -35,3 +35,30 @@ def test_a_run_ships_under_its_name_with_its_record_and_evaluates(tmp_path):
         ship(run, "again", dataset=True, zoo=zoo)
     with pytest.raises(ValueError, match="not a finished run"):
         ship(tmp_path, "nothing", zoo=zoo)
+
+
+def test_a_shielded_run_ships_with_its_shield_and_loads_behind_it(tmp_path):
+    """A run whose record names a nose-dive shield ships its ``<algo>_shield.npz`` as ``<name>_shield.npz``, where
+    the loader finds it; without the file the run is refused before anything is copied."""
+    from planing_env.agents.evaluate import resolve_policy
+    from planing_env.agents.shield import NoseDiveRisk, ShieldedPolicy
+    from planing_env.envs import PlaningEnvConfig
+
+    run = tmp_path / "run"
+    run.mkdir()
+    shutil.copyfile(SHIPPED / "ppo.zip", run / "ppo.zip")
+    shutil.copyfile(SHIPPED / "ppo_vecnormalize.pkl", run / "ppo_vecnormalize.pkl")
+    record = json.loads((SHIPPED / "ppo_train_info.json").read_text())
+    record["shield"] = {"threshold": 0.8}
+    (run / "train_info.json").write_text(json.dumps(record))
+    zoo = tmp_path / "zoo"
+    with pytest.raises(ValueError, match=r"ppo_shield\.npz is missing"):
+        ship(run, "guarded", zoo=zoo)
+    assert not (zoo / "guarded").exists()
+    n_obs = 6
+    risk = NoseDiveRisk([(np.zeros((1, n_obs)), np.array([5.0]))], np.zeros(n_obs), np.ones(n_obs), 2.0)
+    risk.save(run / "ppo_shield.npz")
+    path = ship(run, "guarded", zoo=zoo)
+    assert (zoo / "guarded" / "guarded_shield.npz").is_file()
+    policy = resolve_policy(str(path), PlaningEnvConfig())
+    assert isinstance(policy, ShieldedPolicy) and policy.threshold == 0.8

@@ -33,12 +33,21 @@ def ship(run_dir: str | Path, name: str, *, dataset: bool = False, command: str 
     for path in (model, stats):
         if not path.is_file():
             raise ValueError(f"{path} is missing")
+    shield = None
+    if record.get("shield"):  # a model that runs behind a nose-dive shield ships with it
+        from planing_env.agents.shield import shield_path
+
+        shield = shield_path(model)
+        if not shield.is_file():
+            raise ValueError(f"{shield} is missing (the run's record names a shield)")
     out = zoo / name
     if out.exists():
         shutil.rmtree(out)
     out.mkdir(parents=True)
     shutil.copyfile(model, out / f"{name}.zip")
     shutil.copyfile(stats, out / f"{name}_vecnormalize.pkl")
+    if shield is not None:
+        shutil.copyfile(shield, out / f"{name}_shield.npz")
     record["shipped"] = {"name": name, "date": datetime.date.today().isoformat(), "command": command}
     (out / f"{name}_train_info.json").write_text(json.dumps(record, indent=2) + "\n")
     if dataset:
