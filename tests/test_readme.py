@@ -134,13 +134,19 @@ def test_the_goal_block_checks_every_criterion():
     for name in ("GOOD", "RADAR", "PEEK"):
         assert rows[f"{name} (zoo)"].endswith("| met |"), rows[f"{name} (zoo)"]
     # speed 1.9 kn off, a termination, bow only −12.5%, return 1.08×; the radar's 1.12× and −22.5%; the
-    # privileged 0.857× the planner's, or a termination
-    for name in ("SLOW", "ENDS", "BUMPY", "POOR", "RADARWEAK", "PEEKSHORT", "PEEKENDS"):
-        assert rows[f"{name} (zoo)"].endswith("| not met |"), name
+    # privileged 0.857× the planner's, or a termination: each row says what it misses, with its bar
+    missed = {"SLOW": "speed -1.9 kn (bar ±1 kn)", "ENDS": "1 termination",
+              "BUMPY": "bow A1/10 -12.5% (bar -20%)", "POOR": "return 1.080 × damping's (bar 1.10)",
+              "RADARWEAK": "return 1.120 × damping's (bar 1.15); bow A1/10 -22.5% (bar -30%); "
+                           "crew VDV -22.5% (bar -30%)",
+              "PEEKSHORT": "return 0.857 × the planner's (bar 0.90)", "PEEKENDS": "1 termination"}
+    for name, said in missed.items():
+        assert rows[f"{name} (zoo)"].endswith(f"| not met: {said} |"), rows[f"{name} (zoo)"]
     assert "| 0.929 |" in rows["PEEK (zoo)"] and rows["mpc-oracle"].endswith("| the ceiling |")
     # A planner with other settings and a higher return is the ceiling the privileged rung is judged against
     # (1300 / 1500 = 0.867 < 0.90); a lower one changes nothing.
-    for planner_return, verdict, ratio in ((1500.0, "not met", "0.867"), (1350.0, "met", "0.929")):
+    for planner_return, verdict, ratio in ((1500.0, "not met: return 0.867 × the planner's (bar 0.90)", "0.867"),
+                                           (1350.0, "met", "0.929")):
         docs["evaluate_mpc_oracle_horizon_s_4_5"] = {"data": {"results": [
             report("mpc-oracle:horizon_s=4.5", planner_return, 15.1, 1.9, 10.0, 0, "perfect information"), matched]}}
         rows = {line.split(" | ")[0][2:]: line for line in render_goal(docs).splitlines() if "oracle" in line

@@ -167,4 +167,5 @@ def test_the_goal_block_quotes_paired_intervals_and_requires_them_below_zero():
     cells = rows["NOISY (zoo)"].split(" | ")
     low, high = (float(v) for v in cells[5].split("[")[1].rstrip("]").split(", "))
     assert int(cells[5].split("%")[0]) <= -20  # the mean meets the goal: the interval is what fails it
-    assert low < 0 < high and rows["NOISY (zoo)"].endswith("| not met |")
+    assert low < 0 < high
+    assert rows["NOISY (zoo)"].endswith(f"| not met: bow A1/10's 95% interval reaches +{high:.0f}% |")

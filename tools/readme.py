@@ -547,13 +547,7 @@ def render_main_command(docs: dict) -> str:
     def percent(v):
         return f"{100 * v:+.0f}%"
 
-    ends = [r for r in student["runs"] if r["terminated"]]
-    where = {}
-    for r in ends:
-        key = (r["hs_m"], r["tp_s"], r.get("termination_reason") or "ended")
-        where[key] = where.get(key, 0) + 1
-    ended = (", ".join(f"{n} {reason.replace('_', '-')} in Hs {hs:g} m, Tp {tp:g} s"
-                       for (hs, tp, reason), n in sorted(where.items())) if ends else "none")
+    ended = _terminations_said(student["runs"]) or "none"
     last = d["rounds"][-1]
     kept = " (it kept its starting weights)" if last.get("best_epoch") == 0 else ""
     load = (doc.get("machine") or {}).get("load_average")
@@ -568,6 +562,17 @@ def render_main_command(docs: dict) -> str:
             f"against {matched['controller']} bow A1/10 "
             f"{cell(against_matched['bow'], percent)}, crew VDV {cell(against_matched['vdv'], percent)} (paired "
             f"bootstrap 95% intervals); terminations: {ended}.")
+
+
+def _terminations_said(runs: list) -> str:
+    """The terminated runs by cause and sea ("1 nose-dive in Hs 1.5 m, Tp 5 s, …"; "" if none ended)."""
+    where: dict = {}
+    for r in runs:
+        if r["terminated"]:
+            key = (r["hs_m"], r["tp_s"], r.get("termination_reason") or "ended")
+            where[key] = where.get(key, 0) + 1
+    return ", ".join(f"{n} {reason.replace('_', '-')} in Hs {hs:g} m, Tp {tp:g} s"
+                     for (hs, tp, reason), n in sorted(where.items()))
 
 
 def render_goal(docs: dict) -> str:
@@ -639,10 +644,14 @@ def render_goal(docs: dict) -> str:
         if goal is None:
             verdict = "the ceiling" if _is_planner(agent["controller"]) else "—"
         else:
-            met = goal.met(return_ratio=ratio, terminations=o["terminations"], speed_kn=dv, bow=bow, vdv=vdv,
-                           bow_high=against_matched and against_matched["bow"]["high"],
-                           vdv_high=against_matched and against_matched["vdv"]["high"], planner_ratio=planner_ratio)
-            verdict = "no planner file" if met is None else "met" if met else "not met"
+            missed = goal.shortfalls(return_ratio=ratio, terminations=o["terminations"], speed_kn=dv, bow=bow,
+                                     vdv=vdv, bow_high=against_matched and against_matched["bow"]["high"],
+                                     vdv_high=against_matched and against_matched["vdv"]["high"],
+                                     planner_ratio=planner_ratio)
+            if missed and o["terminations"] and agent.get("runs"):  # say how and where the runs ended
+                missed[0] += f" ({_terminations_said(agent['runs'])})"
+            verdict = ("no planner file" if missed is None else "not met: " + "; ".join(missed) if missed
+                       else "met")
         shift = f", seeds +{agent['seed_offset']}" if agent.get("seed_offset") else ""
         lines.append(f"| {_display_name(agent['controller'])}{shift} | {track} | {ratio:.3f}{ratio_ci} | "
                      f"{planner_cell} | "

@@ -9,7 +9,10 @@ a fresh plan, not the open-loop remainder of an earlier one; with ``label_seeds`
 planners' labels, :class:`~planing_env.agents.oracle.LabelEnsemble`), adds the labels to the dataset and fits the
 student on all of it. Rolling out the student is what makes the labels cover the states the student
 reaches, its own mistakes included; mixing in the planner keeps rollouts alive long enough to reach
-(and label) the states near a nose-dive.
+(and label) the states near a nose-dive. Each label also records the planner's advantage over ``damping``
+in that state (its best candidate's horizon return minus its zero residual's: what following the planner
+there is worth); ``advantage_weight`` λ weights the fit by it (cost-sensitive imitation, AggreVaTe: Ross &
+Bagnell 2014, :func:`~planing_env.agents.imitation.sample_weights`).
 
 The student is a residual on ``damping``, like the shipped agents (:mod:`planing_env.agents.residual`):
 action = clip(damping(obs) + ``residual_scale`` · π(obs), −1, 1), with π regressed (mean squared error)
