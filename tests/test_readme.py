@@ -143,6 +143,21 @@ def test_the_goal_block_checks_every_criterion():
     for name, said in missed.items():
         assert rows[f"{name} (zoo)"].endswith(f"| not met: {said} |"), rows[f"{name} (zoo)"]
     assert "| 0.929 |" in rows["PEEK (zoo)"] and rows["mpc-oracle"].endswith("| the ceiling |")
+    # Below the table, per track: the rows that meet, what the others miss, and the rough grid's early ends.
+    def rough(name, ends, track="standard"):
+        runs = [{"hs_m": 1.5, "tp_s": 5.0, "terminated": i < ends, "termination_reason": "nose_dive"}
+                for i in range(60)]
+        return {"data": dict(report(name, 0.0, 13.0, 7.0, 30.0, ends, track), grid={"name": "rough"}, runs=runs)}
+
+    docs.update(evaluate_damping_rough=rough("damping", 7), evaluate_zoo_ends_rough=rough("zoo:ends", 12),
+                evaluate_zoo_good_rough=rough("zoo:good", 9), evaluate_mpc_oracle_rough=rough("mpc-oracle", 4))
+    findings = render_goal(docs).split("What each track's agents reach")[1].splitlines()
+    assert ("- `standard`: 1 of the 5 rows of its zoo agents meet the rung (GOOD (zoo) on the standard seeds). "
+            "Missed by a termination on 1, the return on 1, the speed on 1, the bow A1/10 on 1. On the rough grid "
+            "its zoo agents ended 9–12 of 60 runs early (damping 7).") in findings
+    assert ("- `privileged`: 1 of the 3 rows of its zoo agents meet the rung (PEEK (zoo) on the standard seeds). "
+            "Missed by a termination on 1, the return on 1.") in findings
+    assert "- The planner, on the rough grid: `mpc-oracle` ended 4." in findings
     # A planner with other settings and a higher return is the ceiling the privileged rung is judged against
     # (1300 / 1500 = 0.867 < 0.90); a lower one changes nothing.
     for planner_return, verdict, ratio in ((1500.0, "not met: return 0.867 × the planner's (bar 0.90)", "0.867"),

@@ -571,7 +571,7 @@ def _terminations_said(runs: list) -> str:
         if r["terminated"]:
             key = (r["hs_m"], r["tp_s"], r.get("termination_reason") or "ended")
             where[key] = where.get(key, 0) + 1
-    return ", ".join(f"{n} {reason.replace('_', '-')} in Hs {hs:g} m, Tp {tp:g} s"
+    return ", ".join(f"{n} {reason.replace('_', '-')}{'s' if n > 1 else ''} in Hs {hs:g} m, Tp {tp:g} s"
                      for (hs, tp, reason), n in sorted(where.items()))
 
 
@@ -611,6 +611,7 @@ def render_goal(docs: dict) -> str:
               "bow A1/10 vs damping@speed | crew VDV vs damping@speed | terminations | goal |",
               "|---|---|---|---|---|---|---|---|---|"]
     undated = False
+    verdicts: dict = {}  # per track, every zoo agent's row: (name and seeds, what it misses, its runs)
     for results in files:
         agent = results[0]
         matched = _damping_at_speed(results)
@@ -653,15 +654,62 @@ def render_goal(docs: dict) -> str:
             verdict = ("no planner file" if missed is None else "not met: " + "; ".join(missed) if missed
                        else "met")
         shift = f", seeds +{agent['seed_offset']}" if agent.get("seed_offset") else ""
+        if goal is not None and missed is not None and str(agent["controller"]).startswith("zoo:"):
+            verdicts.setdefault(track, []).append((agent, missed))
         lines.append(f"| {_display_name(agent['controller'])}{shift} | {track} | {ratio:.3f}{ratio_ci} | "
                      f"{planner_cell} | "
                      f"{dv:+.1f} | {100 * bow:+.0f}%{bow_ci} | {100 * vdv:+.0f}%{vdv_ci} | {o['terminations']} | "
                      f"{verdict} |")
     lines += _pooled_goal_rows(files, bars)
+    lines += _goal_findings(verdicts, docs)
     if undated:
         lines += ["", "Rows without an interval come from result files written before the evaluation recorded each "
                       "run: regenerate them for the paired intervals."]
     return "\n".join(lines)
+
+
+MISSES = (("termination", "a termination"), ("return", "the return"), ("speed", "the speed"),
+          ("bow", "the bow A1/10"), ("crew", "the crew VDV"))
+"""The goal's criteria as :meth:`~planing_env.agents.goals.TrackGoal.shortfalls` words them (its first word) and
+as the findings name them."""
+
+
+def _goal_findings(verdicts: dict, docs: dict) -> list[str]:
+    """Per track, what its zoo agents reach: the rows that meet the rung, what the others miss (counted per
+    criterion, the terminations by cause and sea) and the track's nose-dive rates on the rough grid, where
+    almost every termination falls, beside damping's and the planner's."""
+    rough = {}
+    for doc in _evaluation_docs(docs, "rough"):
+        report = _reports(doc)[0]
+        rough[report["controller"]] = (report.get("track", "standard"), report["overall"]["terminations"],
+                                       len(report.get("runs") or ()))
+    lines = ["", "What each track's agents reach, from the rows above (all grids but the pooled rows) and the "
+                 "rough grid's early ends (the safety table below):", ""]
+    for track, rows in verdicts.items():
+        met = [f"{_display_name(a['controller'])}"
+               + (f" on seeds +{a['seed_offset']}" if a.get("seed_offset") else " on the standard seeds")
+               for a, missed in rows if not missed]
+        missing = [missed for _, missed in rows if missed]
+        counts = [(words, sum(any(m.split()[0 if key != "termination" else 1].startswith(key) for m in missed)
+                              for missed in missing)) for key, words in MISSES]
+        ended = _terminations_said([r for a, missed in rows for r in a.get("runs") or () if missed])
+        said = ", ".join(f"{words} on {n}" for words, n in sorted(counts, key=lambda c: -c[1]) if n)
+        text = (f"- `{track}`: {len(met)} of the {len(rows)} row{'s' if len(rows) > 1 else ''} of its zoo agents "
+                f"meet{'s' if len(rows) == 1 else ''} the rung" + (f" ({'; '.join(met)})" if met else "") + ".")
+        if missing:
+            text += f" Missed by {said}" + (f" (the runs that ended: {ended})." if ended else ".")
+        rates = sorted((ends, n, name) for name, (t, ends, n) in rough.items()
+                       if t == track and str(name).startswith("zoo:") and n)
+        if rates:
+            span = f"{rates[0][0]}" if rates[0][0] == rates[-1][0] else f"{rates[0][0]}–{rates[-1][0]}"
+            text += (f" On the rough grid its zoo agents ended {span} of {rates[0][1]} runs early"
+                     + (f" (damping {rough['damping'][1]})" if "damping" in rough else "") + ".")
+        lines.append(text)
+    planners = sorted((ends, name) for name, (_, ends, n) in rough.items() if _is_planner(name) and n)
+    if planners:
+        lines.append("- The planner, on the rough grid: " + ", ".join(f"`{name}` ended {ends}" for ends, name in
+                                                                    planners) + ".")
+    return lines if verdicts else []
 
 
 def _is_planner(controller: str) -> bool:
