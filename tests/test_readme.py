@@ -154,7 +154,8 @@ def test_the_goal_block_checks_every_criterion():
     findings = render_goal(docs).split("What each track's agents reach")[1].splitlines()
     assert ("- `standard`: 1 of the 5 rows of its zoo agents meet the rung (GOOD (zoo) on the standard seeds). "
             "Missed by a termination on 1, the return on 1, the speed on 1, the bow A1/10 on 1. On the rough grid "
-            "its zoo agents ended 9–12 of 60 runs early (damping 7).") in findings
+            "its zoo agents ended 9–12 of 60 runs early (damping 7): at such a rate the standard grid's 3 runs of that "
+            "sea all finish with probability 0.51–0.61.") in findings  # 0.8^3 and 0.85^3
     assert ("- `privileged`: 1 of the 3 rows of its zoo agents meet the rung (PEEK (zoo) on the standard seeds). "
             "Missed by a termination on 1, the return on 1.") in findings
     assert "- The planner, on the rough grid: `mpc-oracle` ended 4." in findings

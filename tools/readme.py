@@ -683,6 +683,10 @@ def _goal_findings(verdicts: dict, docs: dict) -> list[str]:
         report = _reports(doc)[0]
         rough[report["controller"]] = (report.get("track", "standard"), report["overall"]["terminations"],
                                        len(report.get("runs") or ()))
+    from planing_env.agents.evaluate import GRIDS
+
+    rough_grid, standard = GRIDS["rough"], GRIDS["standard"]
+    per_grid = len(standard.seeds) * standard.conditions().count((rough_grid.hs_m[0], rough_grid.tp_s[0]))
     lines = ["", "What each track's agents reach, from the rows above (all grids but the pooled rows) and the "
                  "rough grid's early ends (the safety table below):", ""]
     for track, rows in verdicts.items():
@@ -703,7 +707,12 @@ def _goal_findings(verdicts: dict, docs: dict) -> list[str]:
         if rates:
             span = f"{rates[0][0]}" if rates[0][0] == rates[-1][0] else f"{rates[0][0]}–{rates[-1][0]}"
             text += (f" On the rough grid its zoo agents ended {span} of {rates[0][1]} runs early"
-                     + (f" (damping {rough['damping'][1]})" if "damping" in rough else "") + ".")
+                     + (f" (damping {rough['damping'][1]})" if "damping" in rough else ""))
+            if per_grid:  # how likely a grid's few runs of that sea all finish at those rates
+                chances = sorted((1.0 - ends / n) ** per_grid for ends, n, _ in rates)
+                text += (f": at such a rate the standard grid's {per_grid} runs of that sea all finish with "
+                         f"probability {_range(chances, '{:.2f}')}")
+            text += "."
         lines.append(text)
     planners = sorted((ends, name) for name, (_, ends, n) in rough.items() if _is_planner(name) and n)
     if planners:
