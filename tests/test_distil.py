@@ -252,6 +252,31 @@ def test_a_cost_sensitive_fit_follows_the_labels_where_they_matter_most():
             D.DistilSettings(advantage_weight=bad)
 
 
+def test_the_students_hidden_layers_are_a_setting(tmp_path):
+    """--hidden-sizes: the student's policy network has those layers, loads and evaluates as any student, and a
+    run is resumed only with its own; the default is SB3's MlpPolicy exactly (2×64)."""
+    from planing_env.agents.imitation import student_hidden_sizes
+
+    config = D.DistilSettings().config()
+    default = D.make_student(config, seed=3)
+    assert student_hidden_sizes(default) == (64, 64)
+    assert "policy_kwargs" not in default.__dict__ or not default.policy_kwargs.get("net_arch")
+    small = dict(SMOKE, episodes_per_round=2, episode_s=3.0)
+    path = D.distil(tmp_path / "wide", D.DistilSettings(rounds=1, hidden_sizes=(96, 32, 16), **small))
+    model = load_model(path)
+    assert student_hidden_sizes(model) == (96, 32, 16)
+    assert student_hidden_sizes(D.make_student(config, hidden_sizes=(8,))) == (8,)
+    record = json.loads((tmp_path / "wide" / "train_info.json").read_text())["distillation"]["settings"]
+    assert record["hidden_sizes"] == [96, 32, 16]
+    report = evaluate(str(path), TINY)
+    assert np.isfinite(report.overall["mean_return"])
+    with pytest.raises(ValueError, match=r"hidden layers \(96, 32, 16\)"):
+        D.distil(tmp_path / "wide", D.DistilSettings(rounds=1, **small), resume=True)
+    for bad in ((), (0,), (64,) * 5, (64.5,)):
+        with pytest.raises(ValueError, match="hidden_sizes"):
+            D.DistilSettings(hidden_sizes=bad)
+
+
 def test_every_fit_holds_out_the_same_episodes():
     """An episode is held out in every fit or in none, so a warm refit's held-out error is of states the old
     student never trained on (a split drawn afresh per fit made it optimistic: the refit kept epoch 0)."""

@@ -57,10 +57,12 @@ from .imitation import (
     FIELDS,
     OPTIONAL_FIELDS,
     SEED_LABELS,
+    STUDENT_HIDDEN_SIZES,
     Dataset,
     Normaliser,
     fit,
     make_student,
+    student_hidden_sizes,
     student_residual,
     targets,
 )
@@ -121,6 +123,7 @@ class DistilSettings:
     tab_quantile: float | None = None  # fit the tab's τ-quantile instead of its mean (imitation.fit_loss)
     advantage_weight: float | None = None  # λ of the cost-sensitive fit (imitation.sample_weights)
     residual_scale: float = 0.5
+    hidden_sizes: tuple[int, ...] = STUDENT_HIDDEN_SIZES  # the student's hidden layers (imitation.make_student)
     epochs: int = 40
     batch_size: int = 256
     learning_rate: float = 1e-3
@@ -139,6 +142,10 @@ class DistilSettings:
             value = getattr(self, key)
             if not (isinstance(value, (int, np.integer)) and lo <= value <= hi):
                 raise ValueError(f"{key} = {value!r} is outside the valid range [{lo}, {hi}]")
+        sizes = tuple(self.hidden_sizes)
+        if not (1 <= len(sizes) <= 4 and all(isinstance(n, (int, np.integer)) and 1 <= n <= 4096 for n in sizes)):
+            raise ValueError(f"hidden_sizes = {self.hidden_sizes!r}: 1 to 4 layers of 1 to 4096 units each")
+        self.hidden_sizes = tuple(int(n) for n in sizes)
         _number("episode_s", self.episode_s, 0.05, 3600.0)
         _number("horizon_s", self.horizon_s, 0.05, 600.0)
         _number("residual_scale", self.residual_scale, 1e-6, 2.0)
@@ -324,12 +331,15 @@ def distil(out_dir: str | Path, settings: DistilSettings | None = None, *, resum
     if last_seed >= EVAL_SEED_BASE:
         raise ValueError(f"this run would reach episode seed {last_seed} ≥ {EVAL_SEED_BASE} (the evaluation "
                          "seeds): lower --seed, --rounds or --episodes")
-    model = make_student(config, seed=settings.seed)
+    model = make_student(config, seed=settings.seed, hidden_sizes=settings.hidden_sizes)
     normaliser = None
     if resume and model_path.is_file() and vecnormalize_path(model_path).is_file():
         from .evaluate import load_model
 
         model = load_model(model_path)
+        if student_hidden_sizes(model) != settings.hidden_sizes:
+            raise ValueError(f"the student in {out} has hidden layers {student_hidden_sizes(model)}: resume it with "
+                             f"hidden_sizes = {student_hidden_sizes(model)}, not {settings.hidden_sizes}")
         import pickle
 
         with open(vecnormalize_path(model_path), "rb") as f:
@@ -385,7 +395,8 @@ def distil(out_dir: str | Path, settings: DistilSettings | None = None, *, resum
             # old student only once its fit is done: Ctrl-C in the fit keeps the last student and its statistics.
             warm = normaliser is not None and settings.refit == "warm"
             fresh = normaliser is not None and not warm
-            student = make_student(config, seed=settings.seed + k) if fresh else model
+            student = (make_student(config, seed=settings.seed + k, hidden_sizes=settings.hidden_sizes) if fresh
+                       else model)
             how = replace(settings, learning_rate=settings.refit_learning_rate) if warm else settings
             try:
                 result = fit(student, dataset.arrays(), how, seed=settings.seed + k)

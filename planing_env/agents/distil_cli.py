@@ -17,7 +17,7 @@ from .evaluate import EVAL_SEED_BASE, GRIDS
 # The command line (`planing-env distil`; the arguments live here to keep cli.py short)
 # --------------------------------------------------------------------------------------------------
 def add_arguments(p) -> None:
-    from ..validity import float_list
+    from ..validity import float_list, int_list
 
     d = DistilSettings()
     p.add_argument("--out", required=True, help="run folder: ppo.zip (the student), dataset.npz, checkpoints/")
@@ -54,6 +54,9 @@ def add_arguments(p) -> None:
                         "(denoised, at K times the cost; default 1)")
     p.add_argument("--residual-scale", type=float, default=d.residual_scale,
                    help="action = damping + scale · π (default 0.5; 1 copies the planner)")
+    p.add_argument("--hidden-sizes", type=int_list, default=list(d.hidden_sizes), metavar="N,N",
+                   help="the student's hidden layers (comma-separated widths, 1 to 4 layers; default 64,64: SB3's "
+                        "MlpPolicy)")
     p.add_argument("--epochs", type=int, default=d.epochs, help="fitting epochs per round")
     p.add_argument("--refit", choices=REFITS, default=d.refit,
                    help="each round's fit: from the last student's weights at --refit-learning-rate (warm, the "
@@ -91,7 +94,8 @@ def run(args) -> int:
                               horizon_s=args.horizon_s, temperature=args.temperature,
                               label_seeds=args.label_seeds, tab_quantile=args.tab_quantile,
                               advantage_weight=args.advantage_weight,
-                              residual_scale=args.residual_scale, epochs=args.epochs, refit=args.refit,
+                              residual_scale=args.residual_scale, hidden_sizes=tuple(args.hidden_sizes),
+                              epochs=args.epochs, refit=args.refit,
                               refit_learning_rate=args.refit_learning_rate)
     if args.label_rate:
         result = D.label_rate(settings.n_candidates, settings.horizon_s, seed=settings.seed,

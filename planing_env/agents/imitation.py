@@ -116,15 +116,32 @@ class Dataset:
 # --------------------------------------------------------------------------------------------------
 # The student
 # --------------------------------------------------------------------------------------------------
-def make_student(config: PlaningEnvConfig, seed: int = 0):
-    """An untrained SB3 PPO with the default MlpPolicy (2×64 tanh) on the env's observation space."""
+STUDENT_HIDDEN_SIZES = (64, 64)
+"""The student network's hidden layers by default: SB3's MlpPolicy's own (2×64 tanh)."""
+
+
+def make_student(config: PlaningEnvConfig, seed: int = 0, hidden_sizes: tuple[int, ...] = STUDENT_HIDDEN_SIZES):
+    """An untrained SB3 PPO with an MlpPolicy (tanh) on the env's observation space: its policy network's hidden
+    layers are ``hidden_sizes`` (the default: SB3's own 2×64, built exactly as SB3 builds it); the value
+    network keeps SB3's 2×64 (a student has none to fit; residual fine-tuning starts one afresh)."""
     import torch
     from stable_baselines3 import PPO
 
     from ..envs.sb3 import PlaningHullSB3VecEnv
 
     torch.set_num_threads(1)
-    return PPO("MlpPolicy", PlaningHullSB3VecEnv(num_envs=1, config=config), seed=seed, device="cpu", verbose=0)
+    kwargs = {}
+    if tuple(hidden_sizes) != STUDENT_HIDDEN_SIZES:
+        kwargs["policy_kwargs"] = {"net_arch": {"pi": [int(n) for n in hidden_sizes], "vf": list(STUDENT_HIDDEN_SIZES)}}
+    return PPO("MlpPolicy", PlaningHullSB3VecEnv(num_envs=1, config=config), seed=seed, device="cpu", verbose=0,
+               **kwargs)
+
+
+def student_hidden_sizes(model) -> tuple[int, ...]:
+    """The hidden layers' widths of a student's policy network (as :func:`make_student` takes them)."""
+    import torch
+
+    return tuple(m.out_features for m in model.policy.mlp_extractor.policy_net if isinstance(m, torch.nn.Linear))
 
 
 def student_residual(model, obs_norm: np.ndarray) -> np.ndarray:
