@@ -60,6 +60,7 @@ EXPENSIVE = {
     "distil": (["distil", "--out", "runs/x", "--label-rate", "--json"],
                ["--rounds", "--episodes", "--episode-s", "--hs", "--tp", "--seed", "--candidates", "--horizon-s",
                 "--temperature", "--label-seeds", "--tab-quantile", "--advantage-weight", "--hidden-sizes",
+                "--label-replan-s",
                 "--residual-scale", "--epochs", "--beta", "--refit-learning-rate"]),
 }
 
@@ -84,7 +85,8 @@ def test_every_numeric_option_of_every_subcommand_is_fuzzed():
     elsewhere = {("equilibrium", "lcg"), ("rao", "lcg"), ("irregular", "lcg"), ("distil", "rounds"),
                  ("distil", "episodes"), ("distil", "candidates"), ("distil", "horizon_s"), ("distil", "temperature"),
                  ("distil", "epochs"), ("distil", "refit_learning_rate"), ("distil", "label_seeds"),
-                 ("distil", "tab_quantile"), ("distil", "advantage_weight"), ("distil", "hidden_sizes")}
+                 ("distil", "tab_quantile"), ("distil", "advantage_weight"), ("distil", "hidden_sizes"),
+                 ("distil", "label_replan_s")}
     unchecked = {(name, a.dest) for name, parser in sub.choices.items() for a in parser._actions
                  if a.type in numeric and a.option_strings and a.dest not in in_table}
     assert unchecked == elsewhere

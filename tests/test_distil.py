@@ -216,6 +216,35 @@ def test_each_label_records_the_planners_advantage_over_damping(tmp_path):
     assert ADVANTAGE not in shipped and len(shipped["obs"]) > 0
 
 
+def test_committed_labels_make_round_0_the_evaluated_planners_rollout(tmp_path):
+    """--label-replan-s 0.25: the planners label with their committed plans (a plan every 0.25 s), so round 0,
+    the planner alone, rolls out exactly what `mpc-oracle` does when evaluated, state for state."""
+    from planing_env.agents.oracle import OracleController
+
+    small = dict(SMOKE, episodes_per_round=1, episode_s=3.0)
+    settings = D.DistilSettings(rounds=1, temperature=0.1, label_replan_s=0.25, **small)
+    D.distil(tmp_path / "run", settings)
+    data = D.Dataset.load(tmp_path / "run" / D.DATASET, settings).arrays()
+    record = json.loads((tmp_path / "run" / "train_info.json").read_text())["distillation"]["settings"]
+    assert record["label_replan_s"] == 0.25
+    env = PlaningHullEnv(config=settings.config())
+    planner = OracleController(env.config, n_candidates=settings.n_candidates, horizon_s=settings.horizon_s,
+                               replan_s=0.25)
+    planner.attach(env)
+    obs, _ = env.reset(seed=settings.seed, options={"hs_m": 1.0, "tp_s": 5.0})
+    planner.reset(obs)
+    states = []
+    while True:
+        states.append(obs)
+        obs, _, terminated, truncated, _ = env.step(planner(obs))
+        if terminated or truncated:
+            break
+    assert np.array_equal(np.array(states), data["obs"])
+    assert planner.replans == -(-len(states) // planner.replan_steps)
+    with pytest.raises(ValueError, match="label_replan_s"):
+        D.DistilSettings(label_replan_s=0.0)
+
+
 def test_a_cost_sensitive_fit_follows_the_labels_where_they_matter_most():
     """AggreVaTe's weighting: states the student cannot tell apart, labelled +1 where following the planner is
     worth 9 and −1 where it is worth 1, half each. The plain fit regresses their mean 0; weighted by the

@@ -142,3 +142,34 @@ def test_a_label_is_a_fresh_plan_from_the_exact_state_with_its_damping_part_apar
         obs, *_ = env.step(rng.uniform(-1, 1, 2).astype(np.float32))
     with pytest.raises(ValueError, match="temperature"):
         labeller.label(obs, temperature=-1.0)
+
+
+def test_committed_labels_are_the_planner_acting_and_cost_a_plan_per_replan():
+    """label(fresh=False): the planner's own schedule. Driving the env with those labels is the evaluated
+    mpc-oracle (replanning every replan_s, its plan open loop on the damping law between), action for action;
+    a plan is made every replan_s only; and the denoised label commits the cost-weighted average plan."""
+    cfg = config_for_version(2, episode_s=6.0)
+    env, shadow = PlaningHullEnv(config=cfg), PlaningHullEnv(config=cfg)
+    labeller = OracleController(n_candidates=6, horizon_s=1.0, replan_s=0.25)
+    driver = OracleController(n_candidates=6, horizon_s=1.0, replan_s=0.25)
+    labeller.attach(env)
+    driver.attach(shadow)
+    obs, _ = env.reset(seed=4, options=OPTIONS)
+    shadow_obs, _ = shadow.reset(seed=4, options=OPTIONS)
+    labeller.reset(obs)
+    driver.reset(shadow_obs)
+    steps = 40
+    per_plan = labeller.replan_steps
+    assert per_plan == 5
+    for k in range(steps):
+        label = labeller.label(obs, temperature=1.0, fresh=False)
+        assert np.array_equal(label.action.astype(np.float32), driver(shadow_obs)), k
+        if k % per_plan == 0:  # a plan from this state: the denoised label is its candidates' first step averaged
+            residuals, weights = labeller._residuals, label.weights
+            assert np.allclose(label.denoised_residual, weights @ residuals[:, 0, :])
+        else:  # later steps of the plan: the committed average plan's later steps, the weights as planned
+            assert np.allclose(label.denoised_residual, weights @ residuals[:, k % per_plan, :])
+            assert label.weights is weights
+        obs, *_ = env.step(label.action.astype(np.float32))
+        shadow_obs, *_ = shadow.step(label.action.astype(np.float32))
+    assert labeller.replans == driver.replans == steps // per_plan

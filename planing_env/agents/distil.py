@@ -120,6 +120,7 @@ class DistilSettings:
     horizon_s: float = 3.0
     temperature: float | None = None  # fit the denoised label (cost-weighted candidates) instead of the argmax
     label_seeds: int = 1  # planners (candidate seeds) labelling each state; the label is their average
+    label_replan_s: float | None = None  # label with the planner's committed plans, one every this (s); None: fresh
     tab_quantile: float | None = None  # fit the tab's τ-quantile instead of its mean (imitation.fit_loss)
     advantage_weight: float | None = None  # λ of the cost-sensitive fit (imitation.sample_weights)
     residual_scale: float = 0.5
@@ -156,6 +157,8 @@ class DistilSettings:
             _number("temperature", self.temperature, 1e-9, 1e9)
         if self.tab_quantile is not None:
             _number("tab_quantile", self.tab_quantile, 0.01, 0.99)
+        if self.label_replan_s is not None:
+            _number("label_replan_s", self.label_replan_s, 1e-3, self.horizon_s)
         if self.advantage_weight is not None:
             _number("advantage_weight", self.advantage_weight, 1e-6, 1.0)
         if not self.beta or any(not 0.0 <= b <= 1.0 for b in self.beta):
@@ -199,8 +202,9 @@ class DistilSettings:
 def make_labeller(settings: DistilSettings, env):
     from .oracle import LabelEnsemble
 
-    labeller = LabelEnsemble(env.config, settings.label_seeds, n_candidates=settings.n_candidates,
-                             horizon_s=settings.horizon_s)
+    committed = {} if settings.label_replan_s is None else {"replan_s": settings.label_replan_s}
+    labeller = LabelEnsemble(env.config, settings.label_seeds, fresh=settings.label_replan_s is None,
+                             n_candidates=settings.n_candidates, horizon_s=settings.horizon_s, **committed)
     labeller.attach(env)
     return labeller
 
@@ -509,12 +513,12 @@ def shipped_dataset(name: str) -> Path:
 # The cost of a label
 # --------------------------------------------------------------------------------------------------
 def label_rate(n_candidates: int = 16, horizon_s: float = 3.0, labels: int = 200, seed: int = 100, hs_m=1.0,
-               tp_s=5.0, temperature=None, observations="standard", label_seeds=1) -> dict:
+               tp_s=5.0, temperature=None, observations="standard", label_seeds=1, label_replan_s=None) -> dict:
     """Labels per second of the planner driving one episode (one core: the planner's rows run serially); a
-    label of K ``label_seeds`` is K plans."""
+    label of K ``label_seeds`` is K plans; with ``label_replan_s`` a plan every that many seconds."""
     settings = DistilSettings(observations=observations, n_candidates=n_candidates, horizon_s=horizon_s,
                               episode_s=labels * config_for_id(ENV_ID).dt + 1.0, temperature=temperature,
-                              label_seeds=label_seeds)
+                              label_seeds=label_seeds, label_replan_s=label_replan_s)
     env = PlaningHullEnv(config=settings.config())
     labeller = make_labeller(settings, env)
     obs, _ = env.reset(seed=seed, options={"hs_m": hs_m, "tp_s": tp_s})
@@ -528,6 +532,8 @@ def label_rate(n_candidates: int = 16, horizon_s: float = 3.0, labels: int = 200
         if te or tr:
             break
     wall = time.perf_counter() - t0
-    return {"n_candidates": n_candidates, "horizon_s": horizon_s, "label_seeds": label_seeds, "labels": done,
+    return {"n_candidates": n_candidates, "horizon_s": horizon_s, "label_seeds": label_seeds,
+            "label_replan_s": label_replan_s, "labels": done,
             "wall_s": wall, "labels_per_s": done / wall,
-            "hull_steps_per_s": done * label_seeds * n_candidates * labeller.horizon_steps / wall}
+            "hull_steps_per_s": sum(p.replans for p in labeller.planners) * n_candidates * labeller.horizon_steps
+            / wall}

@@ -49,6 +49,9 @@ def add_arguments(p) -> None:
     p.add_argument("--advantage-weight", type=float, default=None, metavar="LAMBDA",
                    help="cost-sensitive fit: weight each state by (1 − λ) + λ·A/mean(A), A the planner's advantage "
                         "over damping there (λ in (0, 1]; datasets labelled since 2026-12-25; default: unweighted)")
+    p.add_argument("--label-replan-s", type=float, default=None, metavar="S",
+                   help="label with the planner's committed plans, a plan every S seconds (0.25: as mpc-oracle acts; "
+                        "S/dt times cheaper) instead of a fresh plan from every state (the default)")
     p.add_argument("--label-seeds", type=int, default=d.label_seeds,
                    help="planners with candidate seeds 0…K−1 labelling each state; the label is their average "
                         "(denoised, at K times the cost; default 1)")
@@ -93,14 +96,14 @@ def run(args) -> int:
                               seed=args.seed, beta=beta, n_candidates=args.candidates,
                               horizon_s=args.horizon_s, temperature=args.temperature,
                               label_seeds=args.label_seeds, tab_quantile=args.tab_quantile,
-                              advantage_weight=args.advantage_weight,
+                              advantage_weight=args.advantage_weight, label_replan_s=args.label_replan_s,
                               residual_scale=args.residual_scale, hidden_sizes=tuple(args.hidden_sizes),
                               epochs=args.epochs, refit=args.refit,
                               refit_learning_rate=args.refit_learning_rate)
     if args.label_rate:
         result = D.label_rate(settings.n_candidates, settings.horizon_s, seed=settings.seed,
                               temperature=settings.temperature, observations=settings.observations,
-                              label_seeds=settings.label_seeds)
+                              label_seeds=settings.label_seeds, label_replan_s=settings.label_replan_s)
         print(json.dumps(result) if args.json else
               f"{result['labels_per_s']:.1f} labels/s ({result['n_candidates']} candidates × {result['label_seeds']} "
               f"seed(s), {result['horizon_s']:g} s horizon; {result['labels']} labels in {result['wall_s']:.1f} s)")

@@ -172,36 +172,48 @@ class OracleController:
         self._step += 1
         return action.astype(np.float32)
 
-    def label(self, obs, temperature: float | None = None) -> Label:
+    def label(self, obs, temperature: float | None = None, fresh: bool = True) -> Label:
         """The planner's action from the env's current state, for labelling states someone else visits
-        (DAgger): a fresh plan from this exact state (not the open-loop remainder of an earlier plan),
-        warm-started from the previous plan shifted by the steps since, with the damping part and the
-        residual apart.
+        (DAgger), with the damping part and the residual apart.
+
+        ``fresh`` (the default): a fresh plan from this exact state (not the open-loop remainder of an
+        earlier plan), warm-started from the previous plan shifted by the steps since. ``fresh=False``: the
+        planner's own schedule, as :meth:`__call__` acts: a plan every ``replan_s`` from the state then, and
+        in between the committed plan's next residual on the damping law's action of this state (a label
+        that is the planner's had it been in control since its last plan; ``replan_s``/dt times cheaper, and
+        the label of a rollout the planner drives is its evaluated action, step for step).
 
         Call it once per env step of the episode (after :meth:`reset`, with the observation the env
         returned): it advances the damping law's state (its speed integrator) as :meth:`__call__` does,
         whoever acts. ``temperature`` (in units of the horizon return, > 0) also gives the denoised
-        label: the first residuals of all candidates averaged with weights exp(−(c − c_min)/T) on their
-        costs c (the negative horizon return), instead of the best one alone (random shooting's argmax is
-        noisy: AGENTS.md measured a residual autocorrelation of 0.3 at 0.25 s).
+        label: the candidates' residuals averaged with weights exp(−(c − c_min)/T) on their costs c (the
+        negative horizon return), instead of the best one alone (random shooting's argmax is noisy:
+        AGENTS.md measured a residual autocorrelation of 0.3 at 0.25 s); committed plans commit that
+        average plan too. ``returns`` are those of the last plan's candidates.
         """
         if temperature is not None:
             _number("temperature", temperature, 1e-9, 1e9)
-        residuals, total = self._replan()
+        if fresh or self._step % self.replan_steps == 0:
+            self._residuals, self._returns = self._replan()
+            self._denoised_plan = self._weights = None
+            if temperature is not None:
+                cost = -self._returns
+                weights = np.exp(-(cost - cost.min()) / float(temperature))
+                self._weights = weights / weights.sum()
+                # A fresh label needs the first step only (computed so, as it always was); a committed plan all.
+                self._denoised_plan = (self._weights @ self._residuals[:, 0, :])[None] if fresh else np.einsum(
+                    "c,chk->hk", self._weights, self._residuals)
         damping = self._law(np.asarray(obs).reshape(1, -1))[0]
         residual = self._plan[0].copy()
-        denoised = weights = None
-        if temperature is not None:
-            cost = -total
-            weights = np.exp(-(cost - cost.min()) / float(temperature))
-            weights /= weights.sum()
-            denoised = weights @ residuals[:, 0, :]
+        denoised = None if self._denoised_plan is None else self._denoised_plan[0].copy()
         self._plan = np.vstack([self._plan[1:], np.zeros((1, 2))])
+        if self._denoised_plan is not None and not fresh:
+            self._denoised_plan = np.vstack([self._denoised_plan[1:], np.zeros((1, 2))])
         self._step += 1
         return Label(action=np.clip(damping + residual, -1.0, 1.0), damping=damping, residual=residual,
                      denoised_residual=denoised,
                      denoised_action=None if denoised is None else np.clip(damping + denoised, -1.0, 1.0),
-                     weights=weights, returns=total)
+                     weights=self._weights, returns=self._returns)
 
 
 @dataclass(frozen=True)
@@ -229,12 +241,14 @@ class LabelEnsemble:
     shooting's label is partly the draw of its candidates: between two seeds the tab residuals correlated
     0.58 in Hs 1.5 m, Tp 5 s (so 42% of a label's variance was the draw); the average of K seeds' labels has
     reliability Kr/(1 + (K − 1)r) (Spearman–Brown). The first planner's action is the one to act on, so a
-    rollout's states are those of one planner whatever K (K = 1: the single planner, bit for bit)."""
+    rollout's states are those of one planner whatever K (K = 1: the single planner, bit for bit). ``fresh``: as
+:meth:`OracleController.label` takes it."""
 
-    def __init__(self, config: PlaningEnvConfig, n_seeds: int = 1, **planner):
+    def __init__(self, config: PlaningEnvConfig, n_seeds: int = 1, fresh: bool = True, **planner):
         if not (isinstance(n_seeds, (int, np.integer)) and 1 <= n_seeds <= 64):
             raise ValueError(f"label_seeds = {n_seeds!r} is outside the valid range [1, 64]")
         self.planners = [OracleController(config, seed=s, **planner) for s in range(int(n_seeds))]
+        self.fresh = bool(fresh)  # a fresh plan per label, or the planners' own replanning (OracleController.label)
 
     @property
     def horizon_steps(self) -> int:
@@ -249,4 +263,4 @@ class LabelEnsemble:
             planner.reset(obs)
 
     def label(self, obs, temperature: float | None = None) -> list[Label]:
-        return [planner.label(obs, temperature) for planner in self.planners]
+        return [planner.label(obs, temperature, self.fresh) for planner in self.planners]
