@@ -215,8 +215,8 @@ def test_the_safety_table_pairs_each_controller_with_damping_on_the_same_seas():
             "evaluate_pi_rough": {"data": other, "date": "2026-12-21"}}
     text = render_safety(docs)
     rows = {line.split(" | ")[0][2:]: line for line in text.splitlines() if line.startswith("| ") and "---" not in line}
-    assert "| 2/4 | 50% [15, 85] | 2 nose-dive | — |" in rows["damping"]
-    assert "| 2/4 | 50% [15, 85] | 2 nose-dive | 1 / 1 | +0 [" in rows["pi"]
+    assert "| 2/4 | 50% [15, 85] | 2 nose-dives | — |" in rows["damping"]
+    assert "| 2/4 | 50% [15, 85] | 2 nose-dives | 1 / 1 | +0 [" in rows["pi"]
     assert render_results(docs) == "(No evaluation result files in docs/results/.)"
     assert "No damping file" in render_safety({"evaluate_pi_rough": docs["evaluate_pi_rough"]})
     # A safe controller below a risky one: the price per early end that would reverse the ranking is the

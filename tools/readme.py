@@ -420,7 +420,8 @@ def render_safety(docs: dict) -> str:
         ends = sum(r["terminated"] for r in runs)
         summary.append((_display_name(controller), ends, o["mean_return"], o["a1_10_bow_g"], len(runs)))
         rate = wilson_interval(ends, len(runs))
-        causes = ", ".join(f"{n} {c.replace('_', '-')}" for c, n in (o.get("termination_causes") or {}).items()) or "—"
+        causes = ", ".join(f"{n} {c.replace('_', '-')}{'s' if n > 1 else ''}"
+                           for c, n in (o.get("termination_causes") or {}).items()) or "—"
         pairs = paired_runs(runs, base["runs"])
         if controller == "damping" or len(pairs) < 2:
             versus = difference = "—"
@@ -785,8 +786,8 @@ def render_ladder(docs: dict) -> str:
     def row(label, track, r, bar, matched=None):
         o = r["overall"]
         causes = o.get("termination_causes") or {}
-        ends = str(o["terminations"]) + (" (" + ", ".join(f"{n} {c}" for c, n in causes.items()) + ")"
-                                         if causes else "")
+        said = ", ".join(f"{n} {c}{'s' if n > 1 else ''}" for c, n in causes.items())
+        ends = str(o["terminations"]) + (f" ({said})" if causes else "")
         vs = "" if matched is None else " ({:+.0f}%)"
         bow = f"{o['a1_10_bow_g']:.2f}" + (vs.format(100 * (o['a1_10_bow_g'] / matched['a1_10_bow_g'] - 1))
                                           if matched else "")
