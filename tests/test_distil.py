@@ -273,7 +273,7 @@ def test_a_cost_sensitive_fit_follows_the_labels_where_they_matter_most():
     assert fitted[None][1] == pytest.approx(0.0, abs=0.1)
     assert fitted[0.5][1] == pytest.approx(0.4, abs=0.1) and fitted[1.0][1] == pytest.approx(0.8, abs=0.1)
     assert all(f[0] == pytest.approx(0.25, abs=0.08) for f in fitted.values())  # the throttle label is one
-    with pytest.raises(ValueError, match="advantage_weight needs a dataset with the planner's advantages"):
+    with pytest.raises(ValueError, match="advantage_weight needs the planner's advantage in every state"):
         D.fit(D.make_student(config, seed=1), {k: v for k, v in data.items() if k != ADVANTAGE},
               replace(settings, advantage_weight=1.0))
     for bad in (0.0, 1.5, float("nan")):

@@ -612,7 +612,7 @@ def render_goal(docs: dict) -> str:
               "bow A1/10 vs damping@speed | crew VDV vs damping@speed | terminations | goal |",
               "|---|---|---|---|---|---|---|---|---|"]
     undated = False
-    verdicts: dict = {}  # per track, every zoo agent's row: (name and seeds, what it misses, its runs)
+    verdicts: dict = {}  # per track, every zoo agent's row: (its report, what it misses)
     for results in files:
         agent = results[0]
         matched = _damping_at_speed(results)
@@ -671,21 +671,27 @@ def render_goal(docs: dict) -> str:
 
 MISSES = (("termination", "a termination"), ("return", "the return"), ("speed", "the speed"),
           ("bow", "the bow A1/10"), ("crew", "the crew VDV"))
-"""The goal's criteria as :meth:`~planing_env.agents.goals.TrackGoal.shortfalls` words them (its first word) and
-as the findings name them."""
+"""The goal's criteria, by the word that marks them in :meth:`~planing_env.agents.goals.TrackGoal.shortfalls`' text
+("1 termination", "return 1.080 × …", "bow A1/10 -12.5% …") and as the findings name them."""
+
+
+def _criterion(missed: str) -> str:
+    """Which of :data:`MISSES` a shortfall's text is."""
+    words = missed.split()
+    return "termination" if words[1:2] and words[1].startswith("termination") else words[0]
 
 
 def _goal_findings(verdicts: dict, docs: dict) -> list[str]:
     """Per track, what its zoo agents reach: the rows that meet the rung, what the others miss (counted per
     criterion, the terminations by cause and sea) and the track's nose-dive rates on the rough grid, where
     almost every termination falls, beside damping's and the planner's."""
+    from planing_env.agents.evaluate import GRIDS
+
     rough = {}
     for doc in _evaluation_docs(docs, "rough"):
         report = _reports(doc)[0]
         rough[report["controller"]] = (report.get("track", "standard"), report["overall"]["terminations"],
                                        len(report.get("runs") or ()))
-    from planing_env.agents.evaluate import GRIDS
-
     rough_grid, standard = GRIDS["rough"], GRIDS["standard"]
     per_grid = len(standard.seeds) * standard.conditions().count((rough_grid.hs_m[0], rough_grid.tp_s[0]))
     lines = ["", "What each track's agents reach, from the rows above (all grids but the pooled rows) and the "
@@ -695,8 +701,8 @@ def _goal_findings(verdicts: dict, docs: dict) -> list[str]:
                + (f" on seeds +{a['seed_offset']}" if a.get("seed_offset") else " on the standard seeds")
                for a, missed in rows if not missed]
         missing = [missed for _, missed in rows if missed]
-        counts = [(words, sum(any(m.split()[0 if key != "termination" else 1].startswith(key) for m in missed)
-                              for missed in missing)) for key, words in MISSES]
+        counts = [(words, sum(any(_criterion(m) == key for m in missed) for missed in missing))
+                  for key, words in MISSES]
         ended = _terminations_said([r for a, missed in rows for r in a.get("runs") or () if missed])
         said = ", ".join(f"{words} on {n}" for words, n in sorted(counts, key=lambda c: -c[1]) if n)
         text = (f"- `{track}`: {len(met)} of the {len(rows)} row{'s' if len(rows) > 1 else ''} of its zoo agents "

@@ -48,7 +48,7 @@ def add_arguments(p) -> None:
                         "its mean: τ < 0.5 deflects the tabs less where the labels disagree (default: the mean)")
     p.add_argument("--advantage-weight", type=float, default=None, metavar="LAMBDA",
                    help="cost-sensitive fit: weight each state by (1 − λ) + λ·A/mean(A), A the planner's advantage "
-                        "over damping there (λ in (0, 1]; datasets labelled since 2026-12-25; default: unweighted)")
+                        "over damping there (λ in (0, 1]; a dataset whose labels record it; default: unweighted)")
     p.add_argument("--label-replan-s", type=float, default=None, metavar="S",
                    help="label with the planner's committed plans, a plan every S seconds (0.25: as mpc-oracle acts; "
                         "S/dt times cheaper) instead of a fresh plan from every state (the default)")

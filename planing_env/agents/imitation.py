@@ -42,8 +42,9 @@ then the averages over the seeds."""
 ADVANTAGE = "advantage"
 """The optional field (n,) of how much the planner's action matters in each state: the first planner's horizon
 return of its best candidate minus that of its zero residual (``damping`` alone from this state), in the
-reward's units, ≥ 0. Large where ``damping`` would end the run within the horizon (the making way forfeited)
-or slam hard; near 0 where the planner cannot improve on it. Cost-sensitive imitation weights the fit by it
+reward's units, ≥ 0 (with committed labels, ``label_replan_s``, that of the last plan). Large where ``damping``
+would end the run within the horizon (the making way forfeited) or slam hard; near 0 where the planner cannot
+improve on it. Cost-sensitive imitation weights the fit by it
 (AggreVaTe: Ross & Bagnell 2014)."""
 OPTIONAL_FIELDS = (SEED_LABELS, ADVANTAGE)
 
@@ -252,8 +253,8 @@ def sample_weights(data: dict, advantage_weight: float | None) -> np.ndarray | N
     if advantage_weight is None:
         return None
     if ADVANTAGE not in data:
-        raise ValueError("advantage_weight needs a dataset with the planner's advantages (labelled by planing-env "
-                         "0.2's distil after 2026-12-25; the dataset has none)")
+        raise ValueError("advantage_weight needs the planner's advantage in every state (the dataset field "
+                         f"{ADVANTAGE!r}, which distil records with each new label); this dataset has none")
     advantage = np.maximum(np.asarray(data[ADVANTAGE], dtype=np.float64), 0.0)
     if not advantage.mean() > 0.0:
         raise ValueError("advantage_weight: every state's advantage is 0, so it gives no weights")
