@@ -420,8 +420,7 @@ def render_safety(docs: dict) -> str:
         ends = sum(r["terminated"] for r in runs)
         summary.append((_display_name(controller), ends, o["mean_return"], o["a1_10_bow_g"], len(runs)))
         rate = wilson_interval(ends, len(runs))
-        causes = ", ".join(f"{n} {c.replace('_', '-')}{'s' if n > 1 else ''}"
-                           for c, n in (o.get("termination_causes") or {}).items()) or "—"
+        causes = ", ".join(_counted(n, c) for c, n in (o.get("termination_causes") or {}).items()) or "—"
         pairs = paired_runs(runs, base["runs"])
         if controller == "damping" or len(pairs) < 2:
             versus = difference = "—"
@@ -460,8 +459,7 @@ def render_safety(docs: dict) -> str:
                       f"{_range([r[3] for r in safe], '{:.1f}')} g); ended early: {', '.join(r[0] for r in risky)} "
                       f"(bow A1/10 {_range([r[3] for r in risky], '{:.1f}')} g)."]
         bar = next((r for r in summary if r[0] == "damping"), None)
-        standard = GRIDS["standard"]
-        per_grid = len(standard.seeds) * standard.conditions().count((g.hs_m[0], g.tp_s[0]))
+        per_grid = _rough_sea_runs_per_standard_grid()
         if bar and bar[1] and per_grid:
             p = bar[1] / len(base["runs"])
             lines.append(f"The standard grid holds {per_grid} runs of this sea: a controller with damping's rate here "
@@ -565,6 +563,11 @@ def render_main_command(docs: dict) -> str:
             f"bootstrap 95% intervals); terminations: {ended}.")
 
 
+def _counted(n: int, cause: str) -> str:
+    """"1 nose-dive", "2 nose-dives": a count of a termination cause (its name as a record or a report gives it)."""
+    return f"{n} {cause.replace('_', '-')}{'s' if n > 1 else ''}"
+
+
 def _terminations_said(runs: list) -> str:
     """The terminated runs by cause and sea ("1 nose-dive in Hs 1.5 m, Tp 5 s, …"; "" if none ended)."""
     where: dict = {}
@@ -572,8 +575,16 @@ def _terminations_said(runs: list) -> str:
         if r["terminated"]:
             key = (r["hs_m"], r["tp_s"], r.get("termination_reason") or "ended")
             where[key] = where.get(key, 0) + 1
-    return ", ".join(f"{n} {reason.replace('_', '-')}{'s' if n > 1 else ''} in Hs {hs:g} m, Tp {tp:g} s"
+    return ", ".join(f"{_counted(n, reason)} in Hs {hs:g} m, Tp {tp:g} s"
                      for (hs, tp, reason), n in sorted(where.items()))
+
+
+def _rough_sea_runs_per_standard_grid() -> int:
+    """How many runs of the rough grid's sea the standard grid holds (its count of terminations rests on them)."""
+    from planing_env.agents.evaluate import GRIDS
+
+    rough, standard = GRIDS["rough"], GRIDS["standard"]
+    return len(standard.seeds) * standard.conditions().count((rough.hs_m[0], rough.tp_s[0]))
 
 
 def render_goal(docs: dict) -> str:
@@ -650,10 +661,9 @@ def render_goal(docs: dict) -> str:
                                      vdv=vdv, bow_high=against_matched and against_matched["bow"]["high"],
                                      vdv_high=against_matched and against_matched["vdv"]["high"],
                                      planner_ratio=planner_ratio)
-            if missed and o["terminations"] and agent.get("runs"):  # say how and where the runs ended
-                missed[0] += f" ({_terminations_said(agent['runs'])})"
-            verdict = ("no planner file" if missed is None else "not met: " + "; ".join(missed) if missed
-                       else "met")
+            said = [words + (f" ({_terminations_said(agent['runs'])})" if key == "terminations" and agent.get("runs")
+                              else "") for key, words in missed or ()]  # how and where the runs ended
+            verdict = "no planner file" if missed is None else "not met: " + "; ".join(said) if missed else "met"
         shift = f", seeds +{agent['seed_offset']}" if agent.get("seed_offset") else ""
         if goal is not None and missed is not None and str(agent["controller"]).startswith("zoo:"):
             verdicts.setdefault(track, []).append((agent, missed))
@@ -669,31 +679,18 @@ def render_goal(docs: dict) -> str:
     return "\n".join(lines)
 
 
-MISSES = (("termination", "a termination"), ("return", "the return"), ("speed", "the speed"),
-          ("bow", "the bow A1/10"), ("crew", "the crew VDV"))
-"""The goal's criteria, by the word that marks them in :meth:`~planing_env.agents.goals.TrackGoal.shortfalls`' text
-("1 termination", "return 1.080 × …", "bow A1/10 -12.5% …") and as the findings name them."""
-
-
-def _criterion(missed: str) -> str:
-    """Which of :data:`MISSES` a shortfall's text is."""
-    words = missed.split()
-    return "termination" if words[1:2] and words[1].startswith("termination") else words[0]
-
-
 def _goal_findings(verdicts: dict, docs: dict) -> list[str]:
     """Per track, what its zoo agents reach: the rows that meet the rung, what the others miss (counted per
     criterion, the terminations by cause and sea) and the track's nose-dive rates on the rough grid, where
     almost every termination falls, beside damping's and the planner's."""
-    from planing_env.agents.evaluate import GRIDS
+    from planing_env.agents.goals import CRITERIA
 
     rough = {}
     for doc in _evaluation_docs(docs, "rough"):
         report = _reports(doc)[0]
         rough[report["controller"]] = (report.get("track", "standard"), report["overall"]["terminations"],
                                        len(report.get("runs") or ()))
-    rough_grid, standard = GRIDS["rough"], GRIDS["standard"]
-    per_grid = len(standard.seeds) * standard.conditions().count((rough_grid.hs_m[0], rough_grid.tp_s[0]))
+    per_grid = _rough_sea_runs_per_standard_grid()
     lines = ["", "What each track's agents reach, from the rows above (all grids but the pooled rows) and the "
                  "rough grid's early ends (the safety table below):", ""]
     for track, rows in verdicts.items():
@@ -701,8 +698,8 @@ def _goal_findings(verdicts: dict, docs: dict) -> list[str]:
                + (f" on seeds +{a['seed_offset']}" if a.get("seed_offset") else " on the standard seeds")
                for a, missed in rows if not missed]
         missing = [missed for _, missed in rows if missed]
-        counts = [(words, sum(any(_criterion(m) == key for m in missed) for missed in missing))
-                  for key, words in MISSES]
+        counts = [(words, sum(any(k == key for k, _ in missed) for missed in missing))
+                  for key, words in CRITERIA.items()]
         ended = _terminations_said([r for a, missed in rows for r in a.get("runs") or () if missed])
         said = ", ".join(f"{words} on {n}" for words, n in sorted(counts, key=lambda c: -c[1]) if n)
         text = (f"- `{track}`: {len(met)} of the {len(rows)} row{'s' if len(rows) > 1 else ''} of its zoo agents "
@@ -792,7 +789,7 @@ def render_ladder(docs: dict) -> str:
     def row(label, track, r, bar, matched=None):
         o = r["overall"]
         causes = o.get("termination_causes") or {}
-        said = ", ".join(f"{n} {c}{'s' if n > 1 else ''}" for c, n in causes.items())
+        said = ", ".join(_counted(n, c) for c, n in causes.items())
         ends = str(o["terminations"]) + (f" ({said})" if causes else "")
         vs = "" if matched is None else " ({:+.0f}%)"
         bow = f"{o['a1_10_bow_g']:.2f}" + (vs.format(100 * (o['a1_10_bow_g'] / matched['a1_10_bow_g'] - 1))

@@ -236,7 +236,7 @@ def rollout(env, labeller, settings: DistilSettings, beta: float, seed: int, hs:
         if len(labels) > 1:
             rows[SEED_LABELS].append(denoised if settings.temperature is not None else residuals)
         rows["planner_acted"].append(planner_acts)
-        rows[ADVANTAGE].append(float(label.returns.max() - label.returns[0]))  # candidate 0: the zero residual
+        rows[ADVANTAGE].append(label.advantage)
         obs, _, terminated, truncated, info = env.step(action.astype(np.float32))
         steps += 1
         if on_step is not None:

@@ -48,31 +48,32 @@ class TrackGoal:
 
     def shortfalls(self, *, return_ratio: float, terminations: int, speed_kn: float | None = None,
                    bow: float | None = None, vdv: float | None = None, bow_high: float | None = None,
-                   vdv_high: float | None = None, planner_ratio: float | None = None) -> list[str] | None:
-        """The criteria the figures miss, each said with its figure and its bar ([]: the goal is met; bow, vdv:
-        relative differences against damping@speed, −0.2 = 20% below; *_high: the upper ends of their
-        intervals, None where the files have no per-run records). None when a figure the goal needs is
-        missing (no planner evaluation on the grid)."""
+                   vdv_high: float | None = None, planner_ratio: float | None = None) -> list[tuple[str, str]] | None:
+        """The criteria the figures miss, as (criterion, words) pairs: the criterion one of :data:`CRITERIA`, the
+        words its figure and its bar ([]: the goal is met; bow, vdv: relative differences against damping@speed,
+        −0.2 = 20% below; *_high: the upper ends of their intervals, None where the files have no per-run
+        records). None when a figure the goal needs is missing (no planner evaluation on the grid)."""
         eps = 1e-9  # a figure at the threshold meets it (−0.2 is 0.8 − 1 = −0.19999… in floating point)
         out = []
         if terminations > self.max_terminations:
-            out.append(f"{terminations} termination{'s' if terminations != 1 else ''}")
+            out.append(("terminations", f"{terminations} termination{'s' if terminations != 1 else ''}"))
         if self.return_ratio is not None and return_ratio < self.return_ratio - eps:
-            out.append(f"return {return_ratio:.3f} × damping's (bar {self.return_ratio:.2f})")
+            out.append(("return", f"return {return_ratio:.3f} × damping's (bar {self.return_ratio:.2f})"))
         if self.planner_ratio is not None:
             if planner_ratio is None:
                 return None
             if planner_ratio < self.planner_ratio - eps:
-                out.append(f"return {planner_ratio:.3f} × the planner's (bar {self.planner_ratio:.2f})")
+                out.append(("return", f"return {planner_ratio:.3f} × the planner's (bar {self.planner_ratio:.2f})"))
         if self.speed_kn is not None and (speed_kn is None or abs(speed_kn) > self.speed_kn + eps):
-            out.append("speed unknown" if speed_kn is None else f"speed {speed_kn:+.1f} kn (bar ±{self.speed_kn:g} kn)")
+            out.append(("speed", "speed unknown" if speed_kn is None else
+                        f"speed {speed_kn:+.1f} kn (bar ±{self.speed_kn:g} kn)"))
         if self.reduction is not None:
-            for name, value, high in (("bow A1/10", bow, bow_high), ("crew VDV", vdv, vdv_high)):
+            for key, name, value, high in (("bow", "bow A1/10", bow, bow_high), ("vdv", "crew VDV", vdv, vdv_high)):
                 if value is None or value > eps - self.reduction:
-                    out.append(f"{name} unknown" if value is None else
-                               f"{name} {100 * value:+.1f}% (bar -{100 * self.reduction:.0f}%)")
+                    out.append((key, f"{name} unknown" if value is None else
+                                f"{name} {100 * value:+.1f}% (bar -{100 * self.reduction:.0f}%)"))
                 elif self.interval_below_zero and high is not None and not high < 0.0:
-                    out.append(f"{name}'s 95% interval reaches {100 * high:+.0f}%")
+                    out.append((key, f"{name}'s 95% interval reaches {100 * high:+.0f}%"))
         return out
 
     def met(self, **figures) -> bool | None:
@@ -80,6 +81,10 @@ class TrackGoal:
         missed = self.shortfalls(**figures)
         return None if missed is None else not missed
 
+
+CRITERIA = {"terminations": "a termination", "return": "the return", "speed": "the speed", "bow": "the bow A1/10",
+            "vdv": "the crew VDV"}
+"""The criteria :meth:`TrackGoal.shortfalls` names, and how a summary of them calls each."""
 
 GOALS: dict[str, TrackGoal | None] = {
     "standard": TrackGoal(return_ratio=1.10, speed_kn=1.0, reduction=0.20, interval_below_zero=True),

@@ -67,13 +67,14 @@ def labels(data: dict, horizon_s: float) -> np.ndarray:
 
 
 def auc(score: np.ndarray, positive: np.ndarray) -> float:
-    """The area under the ROC curve (the chance that a positive scores above a negative), by ranks."""
+    """The area under the ROC curve (the chance that a positive scores above a negative, ties counting half): the
+    Mann–Whitney U of the scores' ranks over the pairs."""
+    from scipy.stats import rankdata
+
     positive = np.asarray(positive, bool)
     if positive.all() or not positive.any():
         return float("nan")
-    order = np.argsort(score, kind="stable")
-    ranks = np.empty(len(score))
-    ranks[order] = np.arange(1, len(score) + 1)
+    ranks = rankdata(score)  # tied scores share their mean rank
     return float((ranks[positive].sum() - positive.sum() * (positive.sum() + 1) / 2)
                  / (positive.sum() * (~positive).sum()))
 

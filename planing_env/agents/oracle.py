@@ -234,6 +234,12 @@ class Label:
     weights: np.ndarray | None
     returns: np.ndarray
 
+    @property
+    def advantage(self) -> float:
+        """The best candidate's horizon return minus the zero residual's (candidate 0: ``damping`` alone), ≥ 0:
+        what following the planner from this state is worth over ``damping``, in the reward's units."""
+        return float(self.returns.max() - self.returns[0])
+
 
 class LabelEnsemble:
     """Several planners labelling the same states, each with its own candidate seed (0 … ``n_seeds`` − 1) and
